@@ -54,7 +54,7 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
             frames = [&](const DemWorld& w, int) { vtk->addFrame(w); };
         }
     }
-    rep.test = test.run(feedback, frames, s.vtkEvery);
+    rep.test = test.run(feedback, frames, s.vtkEvery, s.onSample);
     rep.events = dm.world->breakEvents();
     rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -25,6 +25,9 @@ struct DemRunSettings {
     std::filesystem::path outDir;    // empty = write nothing
     long vtkEvery = 0;               // steps between VTK frames; 0 = no VTK
     int curvePoints = 500;
+    // Live view: called after every curve sample, on the running thread. Not part
+    // of a run's identity (the calibration cache ignores it).
+    SampleCallback onSample;
 };
 
 struct DemRunReport {

@@ -131,7 +131,8 @@ double slopeOver(const std::vector<double>& x, const std::vector<double>& y, dou
 
 }  // namespace
 
-VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& frames, long frameEvery) {
+VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& frames, long frameEvery,
+                                   const SampleCallback& onSample) {
     VirtualTestResult r;
     Curve& c = r.curve;
     switch (o_.kind) {
@@ -167,6 +168,7 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
         r.time_s.push_back(world_.time());
         r.kineticEnergy_J.push_back(e.kinetic());
         r.externalWork_J.push_back(e.externalWork);
+        if (onSample) onSample(world_, c);
     };
     world_.initialize();
     sample();

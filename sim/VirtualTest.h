@@ -54,11 +54,15 @@ struct VirtualTestResult {
 
 // Called every `every` steps with the world and the frame number (VTK output).
 using FrameCallback = std::function<void(const DemWorld& world, int frame)>;
+// Called on the running thread after every curve sample with the world and the
+// curve so far: live views (the GUI copies what it shows and posts it on).
+using SampleCallback = std::function<void(const DemWorld& world, const Curve& curveSoFar)>;
 
 class VirtualTest {
 public:
     VirtualTest(DemWorld& world, const SpecimenInfo& info, VirtualTestOptions options);
-    VirtualTestResult run(Feedback& feedback, const FrameCallback& frames = {}, long frameEvery = 0);
+    VirtualTestResult run(Feedback& feedback, const FrameCallback& frames = {}, long frameEvery = 0,
+                          const SampleCallback& onSample = {});
     long plannedSteps() const { return steps_; }
 
 private:

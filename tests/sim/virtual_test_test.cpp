@@ -187,3 +187,32 @@ TEST(ModelParametersNames, UnknownNameIsAnError) {
     p.values["bond_normal_stifness_N_per_m3"] = 1e9;
     EXPECT_THROW(ModelParameters::fromParameterSet(p), Error);
 }
+
+TEST(VirtualTest, LiveSampleCallbackSeesTheCurveGrowToTheFinalOne) {
+    // The live view's contract: one call per curve sample, the curve so far growing
+    // by one point each time, and the last call's curve equal to the result's.
+    SpecimenGeometry g;
+    g.length_m = 0.012;
+    g.radius_m = 1.5e-3;
+    SimulationProtocol p;
+    p.kind = TestKind::Tension;
+    DemRunSettings s;
+    s.diameter_m = 1e-3;
+    s.packing = "sc";
+    s.speedup = 4000;
+    s.curvePoints = 40;
+    std::size_t calls = 0, lastSize = 0;
+    bool growsByOne = true;
+    std::vector<double> lastY;
+    s.onSample = [&](const DemWorld& world, const Curve& soFar) {
+        growsByOne = growsByOne && soFar.y.size() == lastSize + 1 && world.particles().size() > 0;
+        lastSize = soFar.y.size();
+        lastY = soFar.y;
+        ++calls;
+    };
+    NullFeedback fb;
+    const DemRunReport r = runDemTest(studyParameters(), g, p, s, fb);
+    EXPECT_TRUE(growsByOne);
+    EXPECT_EQ(calls, r.test.curve.y.size());
+    EXPECT_EQ(lastY, r.test.curve.y);
+}
