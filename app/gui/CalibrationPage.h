@@ -1,32 +1,113 @@
 #pragma once
-// The Calibration page: the study's design path (DESIGN.md section 1) as
-// tables, built with fitting/doe: the 12-run Plackett-Burman screening of the
-// five bond factors and the 3-factor central composite design with 6 centre
-// points. Running them needs the simulator and the calibration workflow,
-// which are not in the application yet; the page says so rather than pretend.
+// The Calibration page (issue 7): the designs of the study's calibration path
+// as tables, "Run calibration" as a job on the JobManager (the DEM simulator,
+// one per concurrent run; the CLI's default targets and held-out tests; a
+// resolution preset, coarse by default), and the results: every design with
+// its results, the ANOVA tables, the Pareto chart of the screening effects
+// with Lenth's margins, the response-surface contour, the optimum, the
+// validation beside the study's own errors and the curve overlays. Results
+// are read from <study>/calibration/ (what `petiolab calibrate` writes, and
+// what a run from this page writes too), through app/report's tables and
+// figures, so the page, the report and the CLI show the same numbers.
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
 #include <QWidget>
 
+#include "app/report/CalibrationResults.h"
+#include "app/report/ParetoChart.h"
+#include "app/report/ResponseSurfaceFigure.h"
+#include "app/workflow/calibration/CalibrationWorkflow.h"
+#include "fitting/calibration/RunPool.h"
+
+class QComboBox;
+class QCustomPlot;
 class QLabel;
+class QPlainTextEdit;
+class QPushButton;
+class QTabWidget;
 class QTableWidget;
+class QVBoxLayout;
 
 namespace petiolab::app {
 
+class JobManager;
 class StudyDocument;
 
 class CalibrationPage : public QWidget {
     Q_OBJECT
 public:
-    explicit CalibrationPage(StudyDocument& doc, QWidget* parent = nullptr);
-    QTableWidget* screeningTable() const { return screening_; }
-    QTableWidget* ccdTable() const { return ccd_; }
+    CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* parent = nullptr);
+
+    // What a run uses: by default sim::DemSimulator and the CLI's defaults
+    // (targets, held-out tests, base preset "study-calibrated"); tests swap in
+    // a cheap analytic simulator. The preset combo sets options.preset.
+    void setRunSetup(fitting::SimulatorFactory factory, CalibrationWorkflowOptions options);
+    // Starts the run as a job; returns its id, 0 when no study is open or a
+    // run is already going.
+    int startCalibration();
+    int runningJob() const { return job_; }
+
+    // Shows results (the page keeps them until new ones replace them).
+    void showResults(CalibrationResults results);
+    // Loads <study>/calibration/ when it exists; false (status says why) when not.
+    bool loadResultsFromStudy();
+    const CalibrationResults* results() const { return results_ ? &*results_ : nullptr; }
+
+    QTableWidget* screeningTable() const { return tables_.at("screening"); }
+    QTableWidget* ccdTable() const { return tables_.at("ccd"); }
+    // "screening", "steepest", "ccd", "confirmation", "anova_screening",
+    // "coef_screening", "lenth", "anova_ccd", "coef_ccd", "validation",
+    // "targets", "optimum", "solutions"
+    QTableWidget* table(const std::string& name) const { return tables_.at(name); }
     QLabel* statusLabel() const { return status_; }
+    QPushButton* runButton() const { return run_; }
+    QComboBox* presetCombo() const { return preset_; }
+    QComboBox* targetCombo() const { return target_; }
+    QComboBox* surfaceXCombo() const { return xFactor_; }
+    QComboBox* surfaceYCombo() const { return yFactor_; }
+    QTabWidget* tabs() const { return tabs_; }
+    QCustomPlot* paretoPlot() const { return pareto_; }
+    QCustomPlot* surfacePlot() const { return surface_; }
+    const std::vector<QCustomPlot*>& overlayPlots() const { return overlays_; }
+    const ParetoItems& paretoItems() const { return paretoItems_; }
+    const ResponseSurfaceItems& surfaceItems() const { return surfaceItems_; }
+    QPlainTextEdit* summaryView() const { return summary_; }
 
 private:
-    void rebuild();
+    void showPlannedDesigns();
+    void onStudyOpened();
+    void redrawFigures();
+    void redrawSurface();
+    QTableWidget* addTable(const std::string& name);
+
     StudyDocument& doc_;
-    QTableWidget* screening_;
-    QTableWidget* ccd_;
+    JobManager& jobs_;
+    fitting::SimulatorFactory factory_;
+    CalibrationWorkflowOptions options_;
+    bool customSetup_ = false;
+    std::optional<CalibrationResults> results_;
+    int job_ = 0;
+
+    std::map<std::string, QTableWidget*> tables_;
     QLabel* status_;
+    QPushButton* run_;
+    QComboBox* preset_;
+    QComboBox* target_;
+    QComboBox* xFactor_;
+    QComboBox* yFactor_;
+    QTabWidget* tabs_;
+    QCustomPlot* pareto_;
+    QCustomPlot* surface_;
+    QWidget* overlayBox_;
+    QVBoxLayout* overlayLayout_;
+    std::vector<QCustomPlot*> overlays_;
+    QPlainTextEdit* summary_;
+    ParetoItems paretoItems_;
+    ResponseSurfaceItems surfaceItems_;
 };
 
 }  // namespace petiolab::app

@@ -39,7 +39,7 @@ MainWindow::MainWindow(QWidget* parent)
       curves_(new CurvesPage(*doc_)),
       images_(new ImagesPage(*doc_, *jobs_)),
       simulation_(new SimulationPage(*doc_, *jobs_)),
-      calibration_(new CalibrationPage(*doc_)),
+      calibration_(new CalibrationPage(*doc_, *jobs_)),
       browser_(new StudyBrowser(*doc_, this)),
       jobDock_(new JobDock(*jobs_, this)) {
     setObjectName("MainWindow");

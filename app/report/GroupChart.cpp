@@ -35,13 +35,14 @@ std::vector<std::string> groupQuantities(const std::vector<GroupRow>& groups) {
     return q;
 }
 
-int drawGroupChart(QCustomPlot& plot, const std::vector<GroupRow>& groups, const std::string& quantity) {
+int drawGroupChart(QCustomPlot& plot, const std::vector<GroupRow>& groups, const std::string& quantity,
+                   const std::string& testKind) {
     plot.clearPlottables();
     plot.clearItems();
     std::vector<std::string> categories, moistures;
     std::map<std::pair<std::string, std::string>, const GroupRow*> cell;  // (category, moisture)
     for (const auto& g : groups) {
-        if (g.quantity != quantity) continue;
+        if (g.quantity != quantity || (!testKind.empty() && g.testKind != testKind)) continue;
         const std::string category = g.part + (g.direction.empty() ? "" : " / " + g.direction);
         addLevel(categories, category);
         addLevel(moistures, g.moistureGroup);
@@ -91,7 +92,7 @@ int drawGroupChart(QCustomPlot& plot, const std::vector<GroupRow>& groups, const
     plot.xAxis->setTicker(ticker);
     plot.xAxis->setRange(0.4, static_cast<double>(categories.size()) + 0.6);
     plot.xAxis->setLabel("part / direction");
-    plot.yAxis->setLabel(QString::fromStdString(quantity + " (mean ± SD)"));
+    plot.yAxis->setLabel(QString::fromStdString(quantity + (testKind.empty() ? "" : " (" + testKind + ")") + " (mean ± SD)"));
     plot.yAxis->setRange(0, top > 0 ? top * 1.15 : 1.0);
     plot.legend->setVisible(drawn > 0);
     plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);

@@ -12,7 +12,10 @@ class QCustomPlot;
 namespace petiolab::app {
 
 // Returns the number of bars drawn (0 when no group carries the quantity).
-int drawGroupChart(QCustomPlot& plot, const std::vector<GroupRow>& groups, const std::string& quantity);
+// testKind "" takes the quantity of every test kind; "peak_force_N" exists for
+// tension and bending alike, so the report names the kind.
+int drawGroupChart(QCustomPlot& plot, const std::vector<GroupRow>& groups, const std::string& quantity,
+                   const std::string& testKind = "");
 
 // The quantities present in groups, in first-seen order.
 std::vector<std::string> groupQuantities(const std::vector<GroupRow>& groups);

@@ -1,9 +1,18 @@
 #include "app/report/ReportBuilder.h"
 
+#include <algorithm>
+#include <memory>
+
 #include <qcustomplot.h>
 
+#include "app/report/CalibrationReport.h"
 #include "app/report/CurveFigure.h"
+#include "app/report/GroupBoxChart.h"
 #include "app/report/GroupChart.h"
+#include "app/report/SectionOverlayDrawing.h"
+#include "core/Error.h"
+#include "imaging/ImageLoader.h"
+#include "imaging/SectionAnalyzer.h"
 
 namespace petiolab::app {
 
@@ -36,6 +45,33 @@ ReportTable sectionsTable(const nlohmann::json& sections) {
     return t;
 }
 
+// One figure per study image: the SEM image with the section analysis drawn
+// over it by the Images page's own overlay code (SectionOverlayDrawing).
+// The analysis keeps only numbers, so the image is analysed again here, with
+// the scale the study analysis gives it.
+void addSectionOverlays(ReportDocument& doc, const Study& study) {
+    const imaging::SectionAnalyzer analyzer;
+    for (const auto& im : study.images) {
+        try {
+            const auto path = study.folder / im.file;
+            std::optional<imaging::PixelScale> userScale;
+            if (im.pixelSize_m) userScale = imaging::PixelScale::fromMicrometres(*im.pixelSize_m * 1e6, "study");
+            NullFeedback quiet;
+            const auto section = std::make_shared<const imaging::SectionResult>(analyzer.analyzeFile(path, userScale, quiet));
+            const QImage picture = renderSectionOverlay(imaging::loadImage(path).grey, *section);
+            if (picture.isNull()) continue;
+            const int w = 640;
+            const int h = std::clamp(static_cast<int>(w * picture.height() / std::max(1, picture.width())) + 40, 200, 900);
+            doc.figure(im.id + (im.part.empty() ? "" : " (" + im.part + ")") +
+                           ": green outline, magenta bundles, centroid and principal axes (dashed), centre-line (cyan), "
+                           "wall thickness (blue thin → red thick)",
+                       [section, picture](QCustomPlot& plot) { drawSectionOverlayFigure(plot, picture, *section); }, w, h);
+        } catch (const Error& e) {
+            doc.paragraph(im.id + ": no overlay (" + e.message() + ")");
+        }
+    }
+}
+
 }  // namespace
 
 ReportDocument buildReport(const Study& study, const StudyAnalysisResult& analysis) {
@@ -48,6 +84,7 @@ ReportDocument buildReport(const Study& study, const StudyAnalysisResult& analys
     for (const auto& w : analysis.warnings) doc.paragraph("Warning: " + w);
 
     doc.heading("Section geometry");
+    addSectionOverlays(doc, study);
     if (analysis.sections.is_object() && !analysis.sections.empty())
         doc.table(sectionsTable(analysis.sections));
     else
@@ -55,10 +92,20 @@ ReportDocument buildReport(const Study& study, const StudyAnalysisResult& analys
                       "user or the study record (see the K source column).");
 
     doc.heading("Group statistics");
-    for (const std::string& q : groupQuantities(analysis.groups)) {
-        const auto groups = analysis.groups;
-        doc.figure(q + " by part, direction and moisture group (mean ± SD)",
-                   [groups, q](QCustomPlot& plot) { drawGroupChart(plot, groups, q); });
+    {
+        // Bars (mean ± SD) beside boxes (quartiles, 1.5 IQR whiskers, every
+        // test a point), one pair per quantity and test kind.
+        std::vector<std::pair<std::string, std::string>> pairs;
+        for (const auto& g : analysis.groups)
+            if (std::find(pairs.begin(), pairs.end(), std::make_pair(g.quantity, g.testKind)) == pairs.end())
+                pairs.emplace_back(g.quantity, g.testKind);
+        const auto shared = std::make_shared<const StudyAnalysisResult>(analysis);
+        for (const auto& [q, kind] : pairs) {
+            doc.figure(q + " (" + kind + ") by part, direction and moisture group (mean ± SD)",
+                       [shared, q, kind](QCustomPlot& plot) { drawGroupChart(plot, shared->groups, q, kind); });
+            doc.figure(q + " (" + kind + ") by part, direction and moisture group (box chart)",
+                       [shared, q, kind](QCustomPlot& plot) { drawGroupBoxChart(plot, *shared, q, kind); });
+        }
     }
     doc.table(groupsTable(analysis));
     for (const auto& a : analysis.anovas) doc.table(anovaTable(a));
@@ -79,13 +126,21 @@ ReportDocument buildReport(const Study& study, const StudyAnalysisResult& analys
 
     doc.heading("Simulation and calibration");
     const bool hasSim = study.results.is_object() && study.results.contains("simulations");
-    const bool hasCal = study.results.is_object() && study.results.contains("calibration");
-    if (!hasSim && !hasCal)
-        doc.paragraph("This study holds no simulation or calibration results yet, so there are no simulation-vs-test "
-                      "overlays, calibration tables or response surfaces to show.");
-    else
-        doc.paragraph("The study holds simulation/calibration results; their figures are not yet part of the report "
-                      "(see the GUI's Simulation and Calibration pages).");
+    const auto calibrationFolder = calibrationFolderOf(study);
+    if (!hasSim && !calibrationFolder)
+        doc.paragraph("This study holds no simulation or calibration results yet (no calibration/calibration.json: "
+                      "run `petiolab calibrate STUDY`), so there are no simulation-vs-test overlays, calibration "
+                      "tables or response surfaces to show.");
+    if (calibrationFolder) {
+        try {
+            CalibrationResults cal = loadCalibrationResults(*calibrationFolder);
+            attachOverlaysFromCache(cal, study);
+            addCalibrationSection(doc, cal);
+        } catch (const Error& e) {
+            doc.paragraph("The calibration results in " + calibrationFolder->string() +
+                          " could not be read: " + e.message());
+        }
+    }
     return doc;
 }
 

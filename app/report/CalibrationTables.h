@@ -1,0 +1,47 @@
+#pragma once
+// The calibration's tables (designs with results, ANOVAs, coefficients, the
+// steepest path, the optimum, the validation beside the study's own errors),
+// built once from CalibrationResults and shown by the Calibration page and
+// printed in the report, with the same rounding.
+#include <string>
+#include <vector>
+
+#include "app/report/CalibrationResults.h"
+#include "app/report/ReportTable.h"
+
+namespace petiolab::app {
+
+// Every run of a stage: point, replicate, seed as written; factors (SI), coded
+// settings, target values and the combined error to 4 significant digits.
+ReportTable calibrationStageTable(const CalibrationStageTable& stage, const std::string& title);
+
+// The ANOVA of a stage's fit for one target ("screening" or "ccd"):
+// source, SS, df, MS, F, p.
+ReportTable calibrationAnovaTable(const CalibrationResults& r, const std::string& stage, const std::string& targetId);
+
+// Coefficients of that fit (coded units) with SE, t, p, and R², adj. R²,
+// pred. R² in the title.
+ReportTable calibrationCoefficientTable(const CalibrationResults& r, const std::string& stage,
+                                        const std::string& targetId);
+
+// Lenth's effects of the screening: effect, |effect|, t ratio, > ME, > SME.
+ReportTable lenthTable(const CalibrationResults& r, const std::string& targetId);
+
+ReportTable steepestPathTable(const CalibrationResults& r);
+
+// Calibrated value of every factor, the CCD range of the ones it varied, and
+// the ranked optimiser solutions' predictions.
+ReportTable optimumTable(const CalibrationResults& r);
+ReportTable solutionsTable(const CalibrationResults& r);
+
+// Calibration targets: measured, confirmation run, R_f.
+ReportTable confirmationTable(const CalibrationResults& r);
+
+// Held-out tests: measured, simulated, R_f, R_k, the study's R_f and R_k
+// (Zhang et al. 2025) and whether we beat it.
+ReportTable validationTable(const CalibrationResults& r);
+
+// A JSON number (or null) in the tables' format.
+std::string jsonCell(const nlohmann::json& v, int digits = 4);
+
+}  // namespace petiolab::app

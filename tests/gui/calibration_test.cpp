@@ -1,0 +1,487 @@
+// The Calibration page and the calibration part of the report (issue 7), on a
+// calibration/ folder written by the real workflow (app::runCalibration +
+// writeCalibration, what `petiolab calibrate` runs) over the bundled sample
+// study, with an analytic stand-in for the DEM simulator
+// (CalibrationStandIn.h) so no DEM run is needed. Reference values:
+//  - the files the CLI writes (summary.txt, validation.csv, stage CSVs),
+//    parsed here independently of the page's parser;
+//  - fitting's own Lenth analysis (Lenth 1989) and least-squares fit
+//    recomputed here from screening.csv / ccd.csv;
+//  - the stand-in's known effects: in the 12-run Plackett-Burman design with
+//    ±1 coding, effect = 2 x coefficient, so the bending effects are
+//    4.0 (X1), 2.4 (X5), 0.8 (X2) and 0 (X3, X4) up to noise (SE of an
+//    effect = 2 x 0.02 / sqrt(12) = 0.012 N).
+#include <QtTest>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <fstream>
+#include <qcustomplot.h>
+
+#include "CalibrationStandIn.h"
+#include "GuiTestStudy.h"
+#include "app/gui/CalibrationPage.h"
+#include "app/gui/JobManager.h"
+#include "app/gui/MainWindow.h"
+#include "app/gui/StudyDocument.h"
+#include "app/report/CalibrationResults.h"
+#include "app/report/CalibrationTables.h"
+#include "app/report/QuadraticSurface.h"
+#include "app/report/ReportBuilder.h"
+#include "app/report/ReportExport.h"
+#include "app/workflow/calibration/CalibrationWorkflow.h"
+#include "core/AtomicFile.h"
+#include "core/StudyIO.h"
+#include "fitting/doe/LenthAnalysis.h"
+#include "fitting/doe/RegressionFit.h"
+
+using namespace petiolab;
+using namespace petiolab::app;
+using namespace petiolab::guitest;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kTarget = "bending.peak_force_N";
+
+CalibrationWorkflowOptions standInOptions(std::uint64_t seed = 1) {
+    CalibrationWorkflowOptions o;  // the CLI's default targets and held-out tests
+    o.base.name = "stand-in base";
+    for (const auto& f : fitting::studyBondFactors()) o.base.values[f.name] = f.mid();
+    o.jobs = 2;
+    o.seed = seed;
+    return o;
+}
+
+fitting::SimulatorFactory standInFactory(bool block = false) {
+    return [block] { return std::make_unique<CalibrationStandIn>(block); };
+}
+
+// The sample study copied under the build folder, with a calibration/ folder
+// written by the workflow on the stand-in.
+fs::path calibratedStudy(const std::string& name) {
+    const fs::path dir = testRoot() / name;
+    fs::remove_all(dir);
+    fs::copy(sampleStudy(), dir, fs::copy_options::recursive);
+    fs::remove_all(dir / "calibration");
+    const Study study = loadStudy(dir, true);
+    CalibrationStandIn sim;
+    NullFeedback quiet;
+    const CalibrationWorkflowResult r = runCalibration(study, sim, standInFactory(), standInOptions(), quiet);
+    writeCalibration(r, dir / "calibration");
+    return dir;
+}
+
+struct Csv {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    int col(const std::string& n) const {
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == n) return static_cast<int>(i);
+        return -1;
+    }
+};
+
+// An independent CSV reader (no quoting in these files).
+Csv readCsv(const fs::path& file) {
+    Csv c;
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::string cell;
+        std::stringstream ss(line);
+        while (std::getline(ss, cell, ',')) cells.push_back(cell);
+        if (!line.empty() && line.back() == ',') cells.emplace_back();
+        if (c.header.empty()) c.header = cells;
+        else c.rows.push_back(cells);
+    }
+    return c;
+}
+
+std::string g(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+int headerColumn(const QTableWidget& t, const QString& header) {
+    for (int c = 0; c < t.columnCount(); ++c)
+        if (t.horizontalHeaderItem(c) && t.horizontalHeaderItem(c)->text() == header) return c;
+    return -1;
+}
+
+QString cell(const QTableWidget& t, int row, const QString& header) {
+    const int c = headerColumn(t, header);
+    return c >= 0 && t.item(row, c) ? t.item(row, c)->text() : QString("<missing %1>").arg(header);
+}
+
+int rowOf(const QTableWidget& t, const QString& firstCell, const QString& secondCell = QString()) {
+    for (int r = 0; r < t.rowCount(); ++r)
+        if (t.item(r, 0) && t.item(r, 0)->text() == firstCell &&
+            (secondCell.isEmpty() || (t.item(r, 1) && t.item(r, 1)->text() == secondCell)))
+            return r;
+    return -1;
+}
+
+std::unique_ptr<MainWindow> makeWindow() {
+    auto w = std::make_unique<MainWindow>();
+    w->setInteractive(false);
+    w->unsavedPolicy = [] { return MainWindow::SaveChoice::Discard; };
+    w->recoveryPolicy = [] { return false; };
+    w->resize(1400, 900);
+    w->show();
+    return w;
+}
+
+Eigen::MatrixXd codedColumns(const Csv& c, const std::vector<std::string>& names) {
+    Eigen::MatrixXd X(static_cast<int>(c.rows.size()), static_cast<int>(names.size()));
+    for (int i = 0; i < X.rows(); ++i)
+        for (int j = 0; j < X.cols(); ++j)
+            X(i, j) = std::stod(c.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(c.col(names[static_cast<std::size_t>(j)] + "_coded"))]);
+    return X;
+}
+
+Eigen::VectorXd column(const Csv& c, const std::string& name) {
+    Eigen::VectorXd y(static_cast<int>(c.rows.size()));
+    for (int i = 0; i < y.size(); ++i) y(i) = std::stod(c.rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(c.col(name))]);
+    return y;
+}
+
+}  // namespace
+
+class CalibrationPageTest : public QObject {
+    Q_OBJECT
+    fs::path study_;
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("PetioLabTest");
+        QCoreApplication::setApplicationName("petiolab-gui-calibration-test");
+        study_ = calibratedStudy("calib-study");
+        QVERIFY(fs::exists(study_ / "calibration" / "calibration.json"));
+    }
+
+    // The page shows what summary.txt, validation.csv and the stage CSVs say.
+    void pageShowsTheNumbersOfTheCliFiles() {
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(study_));
+        CalibrationPage* page = w->calibrationPage();
+        QVERIFY(page->results() != nullptr);
+        const fs::path cal = study_ / "calibration";
+
+        // Validation table against summary.txt's lines
+        // "  tension.peak_force_N: measured 6.069, simulated 5.6, R_f 7.7 %, R_k 1  | study: ..."
+        const QString summary = QString::fromStdString(readFile(cal / "summary.txt"));
+        QRegularExpression line(R"(^  (\w+)\.(\w+): measured ([^,]+), simulated ([^,]+), R_f (\S+) %(, R_k (\S+))?  \|)",
+                                QRegularExpression::MultilineOption);
+        QTableWidget* v = page->table("validation");
+        int matched = 0;
+        for (auto it = line.globalMatch(summary); it.hasNext();) {
+            const auto m = it.next();
+            const int row = rowOf(*v, m.captured(1), m.captured(2));
+            QVERIFY2(row >= 0, qPrintable(m.captured(0)));
+            QCOMPARE(cell(*v, row, "measured"), m.captured(3));
+            QCOMPARE(cell(*v, row, "simulated"), m.captured(4));
+            QCOMPARE(cell(*v, row, "R_f %"), m.captured(5));
+            if (!m.captured(7).isEmpty()) QCOMPARE(cell(*v, row, "R_k"), m.captured(7));
+            ++matched;
+        }
+        const Csv vcsv = readCsv(cal / "validation.csv");
+        QVERIFY(matched >= 2);  // tension and torsion held out (the CLI's default)
+        QCOMPARE(matched, static_cast<int>(vcsv.rows.size()));
+        QCOMPARE(v->rowCount(), matched);
+        // The study's own errors beside ours (Zhang et al. 2025, DESIGN.md:
+        // tension max force 4.46 % with R_k 0.97, max torque 8.8 %).
+        QCOMPARE(cell(*v, rowOf(*v, "tension", "peak_force_N"), "study R_f %"), QString("4.46"));
+        QCOMPARE(cell(*v, rowOf(*v, "tension", "peak_force_N"), "study R_k"), QString("0.97"));
+        QCOMPARE(cell(*v, rowOf(*v, "torsion", "peak_torque_Nmm"), "study R_f %"), QString("8.8"));
+        // validation.csv, read independently.
+        for (const auto& r : vcsv.rows) {
+            const int row = rowOf(*v, QString::fromStdString(r[0]), QString::fromStdString(r[1]));
+            QCOMPARE(cell(*v, row, "measured").toStdString(), g(std::stod(r[static_cast<std::size_t>(vcsv.col("measured"))]), 4));
+            QCOMPARE(cell(*v, row, "R_f %").toStdString(), g(std::stod(r[static_cast<std::size_t>(vcsv.col("R_f_percent"))]), 3));
+        }
+
+        // Calibrated parameters: summary's "  name = value" lines.
+        QRegularExpression param(R"(^  (bond_\w+) = (\S+)$)", QRegularExpression::MultilineOption);
+        QTableWidget* opt = page->table("optimum");
+        int params = 0;
+        for (auto it = param.globalMatch(summary); it.hasNext(); ++params) {
+            const auto m = it.next();
+            const int row = rowOf(*opt, m.captured(1));
+            QVERIFY2(row >= 0, qPrintable(m.captured(1)));
+            QCOMPARE(cell(*opt, row, "calibrated value (SI)"), m.captured(2));
+        }
+        QCOMPARE(params, 5);
+        // Confirmation: "  bending.peak_force_N: measured 7.35, simulated 7.348, R_f 0.0357 %"
+        QRegularExpression conf(R"(^  bending\.peak_force_N: measured ([^,]+), simulated ([^,]+), R_f (\S+) %$)",
+                                QRegularExpression::MultilineOption);
+        const auto cm = conf.match(summary);
+        QVERIFY(cm.hasMatch());
+        QTableWidget* targets = page->table("targets");
+        QCOMPARE(cell(*targets, 0, "measured"), cm.captured(1));
+        QCOMPARE(cell(*targets, 0, "simulated"), cm.captured(2));
+        QCOMPARE(cell(*targets, 0, "R_f %"), cm.captured(3));
+
+        // Every design with its results: each stage CSV cell by cell.
+        for (const char* stage : {"screening", "steepest", "ccd", "confirmation"}) {
+            const Csv c = readCsv(cal / (std::string(stage) + ".csv"));
+            QTableWidget* t = page->table(stage);
+            QCOMPARE(t->rowCount(), static_cast<int>(c.rows.size()));
+            QCOMPARE(t->columnCount(), static_cast<int>(c.header.size()));
+            for (std::size_t r = 0; r < c.rows.size(); ++r)
+                for (std::size_t k = 0; k < c.header.size(); ++k) {
+                    const std::string expected = (c.header[k] == "point" || c.header[k] == "replicate" || c.header[k] == "seed")
+                                                     ? c.rows[r][k]
+                                                     : g(std::stod(c.rows[r][k]), 4);
+                    QCOMPARE(t->item(static_cast<int>(r), static_cast<int>(k))->text().toStdString(), expected);
+                }
+        }
+        QCOMPARE(page->table("screening")->rowCount(), 12);  // PB-12
+
+        // The ANOVA tables hold the rows of anova_ccd.json.
+        const auto anova = nlohmann::json::parse(readFile(cal / "anova_ccd.json"));
+        const auto& rows = anova["targets"][kTarget]["anova"];
+        QTableWidget* a = page->table("anova_ccd");
+        QCOMPARE(a->rowCount(), static_cast<int>(rows.size()));
+        for (int r = 0; r < a->rowCount(); ++r) {
+            QCOMPARE(cell(*a, r, "source").toStdString(), rows[static_cast<std::size_t>(r)]["source"].get<std::string>());
+            QCOMPARE(cell(*a, r, "df").toStdString(), std::to_string(rows[static_cast<std::size_t>(r)]["df"].get<int>()));
+            QCOMPARE(cell(*a, r, "SS").toStdString(), g(rows[static_cast<std::size_t>(r)]["ss"].get<double>(), 4));
+        }
+        QVERIFY(page->table("anova_screening")->rowCount() > 0);
+        // The report prints the same table.
+        const CalibrationResults fromFiles = loadCalibrationResults(cal);
+        const ReportTable rt = validationTable(fromFiles);
+        for (std::size_t r = 0; r < rt.rows.size(); ++r)
+            for (std::size_t k = 0; k < rt.headers.size(); ++k)
+                QCOMPARE(v->item(static_cast<int>(r), static_cast<int>(k))->text().toStdString(), rt.rows[r][k]);
+    }
+
+    // The in-memory result of a run and the files it writes give one set of tables.
+    void inMemoryResultMatchesTheFiles() {
+        const fs::path dir = testRoot() / "calib-memory";
+        fs::remove_all(dir);
+        fs::copy(study_, dir, fs::copy_options::recursive);
+        fs::remove_all(dir / "calibration");
+        const Study study = loadStudy(dir, true);
+        CalibrationStandIn sim;
+        NullFeedback quiet;
+        const auto r = runCalibration(study, sim, standInFactory(), standInOptions(), quiet);
+        writeCalibration(r, dir / "calibration");
+        const CalibrationResults mem = calibrationResultsOf(r, r.summary);
+        const CalibrationResults disk = loadCalibrationResults(dir / "calibration");
+        QCOMPARE(validationTable(mem).rows, validationTable(disk).rows);
+        QCOMPARE(optimumTable(mem).rows, optimumTable(disk).rows);
+        for (std::size_t i = 0; i < mem.stages.size(); ++i)
+            QCOMPARE(calibrationStageTable(mem.stages[i], "").rows, calibrationStageTable(disk.stages[i], "").rows);
+        QCOMPARE(mem.summary, disk.summary);
+        // Overlays: the run's own curves in memory, the cache's from disk.
+        QCOMPARE(mem.overlays.size(), std::size_t(2));
+        CalibrationResults withCurves = disk;
+        attachOverlaysFromCache(withCurves, study);
+        QVERIFY(withCurves.overlays.size() >= 2);
+        for (const auto& o : mem.overlays) {
+            bool found = false;
+            for (const auto& d : withCurves.overlays)
+                if (d.test == o.test) {
+                    found = true;
+                    QCOMPARE(d.simulated.y, o.simulated.y);
+                    QVERIFY(!d.measured.empty());
+                }
+            QVERIFY2(found, o.test.c_str());
+        }
+    }
+
+    // The Pareto chart: bars = |Lenth effects| sorted, ME/SME lines = fitting's
+    // Lenth margins for the effects of screening.csv.
+    void paretoLinesAreLenthsMargins() {
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(study_));
+        CalibrationPage* page = w->calibrationPage();
+        const Csv c = readCsv(study_ / "calibration" / "screening.csv");
+        std::vector<std::string> names;
+        for (const auto& f : fitting::studyBondFactors()) names.push_back(f.name);
+        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::linear(names), codedColumns(c, names), column(c, kTarget));
+        const auto lenth = fitting::LenthAnalysis::ofFit(fit, {0.05});
+        const ParetoItems& p = page->paretoItems();
+        QVERIFY(p.me != nullptr && p.sme != nullptr);
+        // screening.csv prints 10 significant digits: the margins agree to about that.
+        QVERIFY2(std::abs(p.me->point1->coords().y() - lenth.me) <= 1e-8 * lenth.me,
+                 qPrintable(QString("%1 vs %2").arg(p.me->point1->coords().y(), 0, 'g', 17).arg(lenth.me, 0, 'g', 17)));
+        QVERIFY(std::abs(p.me->point2->coords().y() - lenth.me) <= 1e-8 * lenth.me);
+        QVERIFY(std::abs(p.sme->point1->coords().y() - lenth.sme) <= 1e-8 * lenth.sme);
+        QCOMPARE(p.order.size(), std::size_t(5));
+        for (std::size_t i = 1; i < p.magnitudes.size(); ++i) QVERIFY(p.magnitudes[i - 1] >= p.magnitudes[i]);
+        // The stand-in's effects (see the top of the file), within 5 effect SEs.
+        QCOMPARE(p.order[0], std::string("bond_normal_stiffness_N_per_m3"));
+        QCOMPARE(p.order[1], std::string("bond_disk_scale"));
+        QCOMPARE(p.order[2], std::string("bond_shear_stiffness_N_per_m3"));
+        QVERIFY(std::abs(p.magnitudes[0] - 4.0) < 0.06);
+        QVERIFY(std::abs(p.magnitudes[1] - 2.4) < 0.06);
+        QVERIFY(std::abs(p.magnitudes[2] - 0.8) < 0.06);
+        QVERIFY(p.magnitudes[3] < 0.06 && p.magnitudes[4] < 0.06);
+        // Bars above ME are coloured apart from the rest.
+        double total = 0;
+        for (double m : p.magnitudes) total += m;
+        double inBars = 0;
+        for (auto* b : p.bars)
+            for (auto it = b->data()->begin(); it != b->data()->end(); ++it) inBars += it->value;
+        QVERIFY(std::abs(inBars - total) < 1e-12 * total);
+    }
+
+    // The contour is the fitted surface: at every grid node and at the optimum.
+    void contourIsTheFittedSurface() {
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(study_));
+        CalibrationPage* page = w->calibrationPage();
+        const auto& json = page->results()->json;
+        std::vector<fitting::FactorCoding> coding;
+        std::vector<std::string> names;
+        for (const auto& cj : json["ccd_coding"]) {
+            coding.push_back({cj["name"].get<std::string>(), cj["low"].get<double>(), cj["high"].get<double>()});
+            names.push_back(coding.back().name);
+        }
+        QVERIFY(coding.size() >= 2);
+        // Refit the quadratic from ccd.csv with fitting's least squares.
+        const Csv c = readCsv(study_ / "calibration" / "ccd.csv");
+        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::quadratic(names), codedColumns(c, names), column(c, kTarget));
+        const auto coded = json["solutions"]["solutions"][0]["coded"].get<std::vector<double>>();
+        Eigen::VectorXd opt(static_cast<int>(coded.size()));
+        for (int i = 0; i < opt.size(); ++i) opt(i) = coded[static_cast<std::size_t>(i)];
+        const double atOptimum = fit.predict(opt);
+        // The optimiser aimed at the measured bending peak (the target).
+        const double target = json["targets"][0]["measured"].get<double>();
+        QVERIFY2(std::abs(atOptimum - target) < 1e-6 * target, qPrintable(QString("%1 vs %2").arg(atOptimum).arg(target)));
+        QVERIFY(std::abs(json["solutions"]["solutions"][0]["predicted"].get<double>() - atOptimum) < 1e-9 * target);
+
+        for (int xf = 0; xf < static_cast<int>(coding.size()); ++xf)
+            for (int yf = 0; yf < static_cast<int>(coding.size()); ++yf) {
+                if (xf == yf) continue;
+                page->surfaceXCombo()->setCurrentIndex(xf);
+                page->surfaceYCombo()->setCurrentIndex(yf);
+                const ResponseSurfaceItems& s = page->surfaceItems();
+                QVERIFY2(s.error.empty(), s.error.c_str());
+                QCOMPARE(s.xFactor, xf);
+                QCOMPARE(s.yFactor, yf);
+                QVERIFY(std::abs(s.optimumX - coding[static_cast<std::size_t>(xf)].toActual(opt(xf))) <=
+                        1e-12 * std::abs(s.optimumX));
+                QCPColorMapData* d = s.map->data();
+                // Grid nodes, others at the optimum.
+                for (int i = 0; i < d->keySize(); i += 20)
+                    for (int j = 0; j < d->valueSize(); j += 20) {
+                        double key, value;
+                        d->cellToCoord(i, j, &key, &value);
+                        Eigen::VectorXd x = opt;
+                        x(xf) = coding[static_cast<std::size_t>(xf)].toCoded(key);
+                        x(yf) = coding[static_cast<std::size_t>(yf)].toCoded(value);
+                        QVERIFY(std::abs(d->cell(i, j) - fit.predict(x)) < 1e-9 * std::abs(target));
+                    }
+                // At the optimum: the nearest node, within the surface's slope over half a cell.
+                const double cellX = d->keyRange().size() / (d->keySize() - 1), cellY = d->valueRange().size() / (d->valueSize() - 1);
+                const Eigen::VectorXd grad = fit.gradient(opt);
+                const double slack = 0.5 * (std::abs(grad(xf)) * cellX / coding[static_cast<std::size_t>(xf)].halfRange() +
+                                            std::abs(grad(yf)) * cellY / coding[static_cast<std::size_t>(yf)].halfRange()) +
+                                     1e-9;
+                const double mapped = d->data(s.optimumX, s.optimumY);
+                QVERIFY2(std::abs(mapped - atOptimum) <= slack,
+                         qPrintable(QString("%1 vs %2 (slack %3)").arg(mapped).arg(atOptimum).arg(slack)));
+                // The design points are the CCD's runs.
+                QCOMPARE(s.designPoints->dataCount(), static_cast<int>(c.rows.size()));
+            }
+    }
+
+    // Cancel a run in flight: the page keeps its results, nothing on disk
+    // changes, and the page runs again afterwards.
+    void cancelledRunKeepsEarlierResults() {
+        const fs::path dir = testRoot() / "calib-cancel";
+        fs::remove_all(dir);
+        fs::copy(study_, dir, fs::copy_options::recursive);
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(dir));
+        CalibrationPage* page = w->calibrationPage();
+        QVERIFY(page->results() != nullptr);
+        const std::string before = readFile(dir / "calibration" / "calibration.json");
+        const QString measuredBefore = cell(*page->table("validation"), 0, "simulated");
+        const int screeningRows = page->table("screening")->rowCount();
+
+        page->setRunSetup(standInFactory(true), standInOptions(2));
+        const int id = page->startCalibration();
+        QVERIFY(id > 0);
+        QVERIFY(!page->runButton()->isEnabled());
+        QCOMPARE(page->startCalibration(), 0);  // one run at a time
+        QTest::qWait(300);
+        QVERIFY(w->jobs().job(id)->state == JobManager::State::Running);
+        w->jobs().cancel(id);
+        QVERIFY(w->jobs().waitForAll(30000));
+        QVERIFY(w->jobs().job(id)->state == JobManager::State::Cancelled);
+        QVERIFY(page->runButton()->isEnabled());
+        QVERIFY(page->statusLabel()->text().contains("cancelled"));
+        QCOMPARE(readFile(dir / "calibration" / "calibration.json"), before);
+        QCOMPARE(cell(*page->table("validation"), 0, "simulated"), measuredBefore);
+        QCOMPARE(page->table("screening")->rowCount(), screeningRows);
+        QVERIFY(page->paretoItems().me != nullptr);
+
+        // Still usable: a full run (fast stand-in, another seed) replaces the results.
+        page->setRunSetup(standInFactory(false), standInOptions(5));
+        const int id2 = page->startCalibration();
+        QVERIFY(id2 > 0);
+        QVERIFY(w->jobs().waitForAll(120000));
+        QVERIFY2(w->jobs().job(id2)->state == JobManager::State::Done, qPrintable(w->jobs().job(id2)->error));
+        const std::string after = readFile(dir / "calibration" / "calibration.json");
+        QVERIFY(after != before);
+        const Csv vcsv = readCsv(dir / "calibration" / "validation.csv");
+        QCOMPARE(cell(*page->table("validation"), 0, "simulated").toStdString(),
+                 g(std::stod(vcsv.rows[0][static_cast<std::size_t>(vcsv.col("simulated"))]), 4));
+        QVERIFY(page->overlayPlots().size() >= 2);
+    }
+
+    // Every tab of the page to PNG, and the report with the calibration to PDF.
+    void pageAndReportRender() {
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(study_));
+        w->pages()->setCurrentWidget(w->calibrationPage());
+        CalibrationPage* page = w->calibrationPage();
+        const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "overlays", "summary"};
+        QCOMPARE(page->tabs()->count(), 7);
+        for (int i = 0; i < page->tabs()->count(); ++i) {
+            page->tabs()->setCurrentIndex(i);
+            QTest::qWait(30);
+            const QString file = QString::fromStdString((testRoot() / (std::string("calibration-") + names[i] + ".png")).string());
+            QVERIFY(w->grab().save(file));
+            QVERIFY(QImage(file).width() >= 1000);
+        }
+        const Study study = loadStudy(study_, true);
+        NullFeedback quiet;
+        const StudyAnalysisResult analysis = analyseStudy(study, analysisOptionsOf(study), quiet);
+        const ReportDocument doc = buildReport(study, analysis);
+        int pareto = 0, surface = 0, overlays = 0, calibrationHeading = 0;
+        for (const auto& b : doc.blocks) {
+            if (b.kind == ReportBlock::Kind::Heading && b.text == "Calibration") ++calibrationHeading;
+            if (b.kind != ReportBlock::Kind::Figure) continue;
+            if (b.text.find("Pareto") != std::string::npos) ++pareto;
+            if (b.text.find("Response surface") != std::string::npos) ++surface;
+            if (b.text.find("measured and simulated") != std::string::npos) ++overlays;
+        }
+        QCOMPARE(calibrationHeading, 1);
+        QCOMPARE(pareto, 1);
+        QCOMPARE(surface, 1);
+        QVERIFY(overlays >= 2);
+        const fs::path pdf = testRoot() / "calibration-report.pdf";
+        fs::remove(pdf);
+        writeStudyReport(study, analysis, pdf, quiet);
+        const std::string bytes = readFile(pdf);
+        QVERIFY(bytes.rfind("%PDF", 0) == 0);
+        QVERIFY(bytes.size() > 100000);
+    }
+};
+
+QTEST_MAIN(CalibrationPageTest)
+#include "calibration_test.moc"
