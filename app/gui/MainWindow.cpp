@@ -67,6 +67,9 @@ MainWindow::MainWindow(QWidget* parent)
         pages_->setCurrentWidget(page == "simulation" ? static_cast<QWidget*>(simulation_) : calibration_);
     });
     connect(curves_, &CurvesPage::importRequested, this, &MainWindow::importCurve);
+    // The Simulation page offers the section of the Images page's latest result.
+    connect(images_, &ImagesPage::resultChanged, this, [this] { simulation_->setSectionFrom(images_->result()); });
+    connect(doc_, &StudyDocument::studyOpened, this, [this] { simulation_->setSectionFrom(nullptr); });
     connect(doc_, &StudyDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &StudyDocument::studyOpened, this, &MainWindow::updateTitle);
     connect(doc_, &StudyDocument::analysisFailed, this,

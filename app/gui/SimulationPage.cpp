@@ -1,24 +1,102 @@
 #include "app/gui/SimulationPage.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTemporaryDir>
+#include <QThread>
 #include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include "app/gui/JobManager.h"
+#include "app/gui/SimLiveCapture.h"
+#include "app/gui/SimVtkRecorder.h"
+#include "app/gui/SpecimenView.h"
+#include "app/gui/StudyDocument.h"
+#include "core/AtomicFile.h"
+#include "core/CurveCsv.h"
+#include "core/Error.h"
+#include "core/Units.h"
+#include "fitting/curves/CurveSimilarity.h"
+#include "imaging/SectionResult.h"
+#include "sim/ModelParameters.h"
+#include "sim/VirtualTest.h"
 
 namespace petiolab::app {
 
 namespace {
+
 QDoubleSpinBox* spin(double lo, double hi, int decimals, const QString& suffix) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
     s->setDecimals(decimals);
     s->setSuffix(suffix);
+    s->setKeyboardTracking(false);
     return s;
 }
+
+// The five bond factors of the study's Table 3 as the page shows them:
+// parameter name, display unit factor (value_SI = shown × factor).
+struct Factor {
+    const char* key;
+    double factor;
+};
+constexpr Factor kFactors[] = {{"bond_normal_stiffness_N_per_m3", 1e9},
+                               {"bond_shear_stiffness_N_per_m3", 1e9},
+                               {"bond_normal_strength_Pa", 1e6},
+                               {"bond_shear_strength_Pa", 1e6},
+                               {"bond_disk_scale", 1.0}};
+constexpr const char* kPresetNames[] = {"study-calibrated", "study-screening-low", "study-screening-high",
+                                        "breakable-demo"};
+
+// Copies a file the run left in the page's temporary folder to where the user
+// wants it: the bytes as written, replaced atomically (DESIGN.md section 3).
+void copyAtomically(const std::filesystem::path& from, const std::filesystem::path& to) {
+    if (!std::filesystem::exists(from)) throw Error("the run did not write this file", from.string());
+    writeFileAtomically(to, readFile(from));
+}
+
+// A curve in lab units for display; torsion as magnitudes (a right-handed
+// measurement may be recorded negative, the solver's curve is |angle|, torque).
+Curve magnitudes(const Curve& c) {
+    Curve m = c;
+    for (double& v : m.x) v = std::abs(v);
+    for (double& v : m.y) v = std::abs(v);
+    return m;
+}
+
+double peakOf(const Curve& c) {
+    double p = 0.0;
+    for (double v : c.y) p = std::max(p, std::abs(v));
+    return p;
+}
+
+// The solver's lab axes of each test (sim/VirtualTest.cpp).
+struct LabAxes {
+    QString xLabel, yLabel;
+    const char* xUnit;
+    const char* yUnit;
+};
+LabAxes labAxes(TestKind k) {
+    switch (k) {
+        case TestKind::Torsion: return {QObject::tr("Angle (°)"), QObject::tr("Torque (N·mm)"), "°", "N·mm"};
+        case TestKind::Tension: return {QObject::tr("Displacement (mm)"), QObject::tr("Force (N)"), "mm", "N"};
+        case TestKind::Bending: return {QObject::tr("Deflection (mm)"), QObject::tr("Force (N)"), "mm", "N"};
+    }
+    return {"", "", "mm", "N"};
+}
+
 }  // namespace
 
 SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* parent)
@@ -26,63 +104,527 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
       doc_(doc),
       jobs_(jobs),
       preset_(new QComboBox),
-      sn_(spin(0.01, 100, 3, " ×10⁹ N/m³")),
-      st_(spin(0.01, 100, 3, " ×10⁹ N/m³")),
-      sigma_(spin(0.001, 1000, 3, " ×10¹⁰ Pa")),
-      tau_(spin(0.001, 1000, 3, " ×10¹⁰ Pa")),
+      sn_(spin(0.001, 1000, 3, " ×10⁹ N/m³")),
+      st_(spin(0.001, 1000, 3, " ×10⁹ N/m³")),
+      sigma_(spin(0.001, 1e7, 3, " MPa")),
+      tau_(spin(0.001, 1e7, 3, " MPa")),
       scale_(spin(0.1, 3, 3, "")),
       test_(new QComboBox),
-      speed_(spin(0.001, 1000, 3, "")),
+      speed_(spin(0.001, 100000, 3, "")),
+      direction_(new QComboBox),
+      span_(spin(1, 1000, 2, " mm")),
+      end_(spin(0, 3600, 3, "")),
+      length_(spin(2, 1000, 2, " mm")),
+      specimen_(new QComboBox),
       radius_(spin(0.1, 20, 3, " mm")),
+      quality_(new QComboBox),
+      seed_(new QSpinBox),
+      threads_(new QSpinBox),
       run_(new QPushButton(tr("Run"))),
-      status_(new QLabel) {
+      cancel_(new QPushButton(tr("Cancel"))),
+      exportCsv_(new QPushButton(tr("Export curve CSV…"))),
+      exportJson_(new QPushButton(tr("Export summary JSON…"))),
+      exportVtk_(new QPushButton(tr("Export VTK series…"))),
+      measured_(new QComboBox),
+      similarity_(new QLabel),
+      status_(new QLabel),
+      plot_(new QCustomPlot),
+      view_(new SpecimenView) {
     setObjectName("SimulationPage");
     status_->setObjectName("simulationStatus");
+    similarity_->setObjectName("simulationSimilarity");
+    plot_->setObjectName("simulationCurve");
+    run_->setObjectName("simulationRun");
+    cancel_->setObjectName("simulationCancel");
     status_->setWordWrap(true);
-    preset_->addItems({tr("Zhang et al. 2025, calibrated"), tr("Screening low (Table 3)"), tr("Screening high (Table 3)")});
-    test_->addItems({tr("three-point bending (mm/s)"), tr("tension (mm/s)"), tr("torsion (°/min)")});
-    connect(preset_, &QComboBox::currentIndexChanged, this, &SimulationPage::applyPreset);
-    connect(test_, &QComboBox::currentIndexChanged, this, [this](int i) {
-        // The study's test speeds (DESIGN.md section 1).
-        speed_->setValue(i == 0 ? 5.0 : i == 1 ? 0.05 : 360.0);
-    });
+    similarity_->setWordWrap(true);
+
+    // Presets: the shipped parameter files, so the page and `petiolab simulate
+    // --preset NAME` start from the same numbers. Without the folder, the
+    // solver's own defaults (the study's calibrated values) stand in.
+    for (const char* name : kPresetNames) {
+        try {
+            presets_.push_back(sim::loadPreset(name));
+        } catch (const Error&) {
+        }
+    }
+    if (presets_.empty()) presets_.push_back(sim::ModelParameters{}.toParameterSet("built-in defaults"));
+    for (const auto& p : presets_) preset_->addItem(QString::fromStdString(p.name));
+    test_->addItems({tr("three-point bending"), tr("tension"), tr("torsion")});
+    direction_->addItems({tr("left-handed"), tr("right-handed")});
+    specimen_->addItem(tr("circle of the radius below"));
+    quality_->addItems({"coarse", "default", "fine"});
+    quality_->setCurrentIndex(1);
+    seed_->setRange(0, 1 << 30);
+    seed_->setValue(1);
+    threads_->setRange(1, std::max(1, QThread::idealThreadCount()));
+    threads_->setValue(1);
+    end_->setSpecialValueText(tr("protocol default"));
+    length_->setValue(70.0);
+    span_->setValue(50.0);
+    radius_->setValue(2.5);
+
     auto* form = new QFormLayout;
-    form->addRow(tr("Preset"), preset_);
+    form->addRow(tr("Parameter preset"), preset_);
     form->addRow(tr("Normal stiffness per area S_n"), sn_);
     form->addRow(tr("Shear stiffness per area S_t"), st_);
     form->addRow(tr("Normal strength σ_max"), sigma_);
     form->addRow(tr("Shear strength τ_max"), tau_);
     form->addRow(tr("Bonded disk scale R_B / r"), scale_);
+    form->addRow(tr("Specimen"), specimen_);
+    form->addRow(tr("Radius"), radius_);
+    form->addRow(tr("Length"), length_);
     form->addRow(tr("Test"), test_);
     form->addRow(tr("Speed"), speed_);
-    form->addRow(tr("Specimen radius"), radius_);
-    run_->setEnabled(false);
+    form->addRow(tr("Direction (torsion)"), direction_);
+    form->addRow(tr("Span (bending)"), span_);
+    form->addRow(tr("End"), end_);
+    form->addRow(tr("Resolution"), quality_);
+    form->addRow(tr("Seed"), seed_);
+    form->addRow(tr("Threads"), threads_);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(run_);
+    buttons->addWidget(cancel_);
+    auto* side = new QWidget;
+    auto* sideLayout = new QVBoxLayout(side);
+    sideLayout->addLayout(form);
+    sideLayout->addLayout(buttons);
+    sideLayout->addWidget(status_);
+    sideLayout->addStretch();
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(side);
+    scroll->setWidgetResizable(true);
+
+    simGraph_ = plot_->addGraph();
+    simGraph_->setPen(QPen(QColor(0, 90, 200), 2));
+    simGraph_->setName(tr("simulated"));
+    measGraph_ = plot_->addGraph();
+    measGraph_->setPen(QPen(QColor(230, 120, 0), 1.5));
+    measGraph_->setName(tr("measured"));
+    plot_->legend->setVisible(true);
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    plot_->setMinimumHeight(220);
+    view_->setMinimumHeight(200);
+
+    auto* overlay = new QHBoxLayout;
+    overlay->addWidget(new QLabel(tr("Measured test")));
+    overlay->addWidget(measured_, 1);
+    auto* exports = new QHBoxLayout;
+    exports->addStretch();
+    exports->addWidget(exportCsv_);
+    exports->addWidget(exportJson_);
+    exports->addWidget(exportVtk_);
+    auto* right = new QWidget;
+    auto* rightLayout = new QVBoxLayout(right);
+    auto* plots = new QSplitter(Qt::Vertical);
+    plots->addWidget(plot_);
+    plots->addWidget(view_);
+    rightLayout->addWidget(plots, 1);
+    rightLayout->addLayout(overlay);
+    rightLayout->addWidget(similarity_);
+    rightLayout->addLayout(exports);
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(scroll);
+    split->addWidget(right);
+    split->setStretchFactor(1, 1);
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
-    layout->addWidget(run_);
-    layout->addWidget(status_);
-    layout->addStretch();
+    layout->addWidget(split);
+
+    connect(preset_, &QComboBox::currentIndexChanged, this, &SimulationPage::applyPreset);
+    connect(test_, &QComboBox::currentIndexChanged, this, &SimulationPage::testKindChanged);
+    connect(run_, &QPushButton::clicked, this, [this] { run(); });
+    connect(cancel_, &QPushButton::clicked, this, &SimulationPage::cancel);
+    connect(exportCsv_, &QPushButton::clicked, this, [this] { exportDialog(0); });
+    connect(exportJson_, &QPushButton::clicked, this, [this] { exportDialog(1); });
+    connect(exportVtk_, &QPushButton::clicked, this, [this] { exportDialog(2); });
+    connect(measured_, &QComboBox::currentIndexChanged, this, &SimulationPage::drawMeasured);
+    connect(&jobs_, &JobManager::jobFinished, this, &SimulationPage::jobEnded);
+    connect(&doc_, &StudyDocument::studyOpened, this, &SimulationPage::refillMeasured);
+    connect(&doc_, &StudyDocument::studyChanged, this, &SimulationPage::refillMeasured);
+
     applyPreset(0);
-    speed_->setValue(5.0);
-    radius_->setValue(2.5);
-    status_->setText(tr("The DEM solver is not part of the application yet (sim::DemSimulator is being written), so "
-                        "runs, the live curve, the particle view, VTK/CSV export and the simulated-vs-measured "
-                        "overlay are not available. The parameters above are the ones a run will take."));
+    testKindChanged(0);
+    setButtons();
+    status_->setText(tr("Set the specimen and the test, then Run. The curve and the specimen view update while "
+                        "the solver runs; progress and Cancel are also in the job dock."));
+}
+
+SimulationPage::~SimulationPage() {
+    // A run still going must not post into a page that is gone: stop it first.
+    if (job_ != 0) {
+        jobs_.cancel(job_);
+        jobs_.waitForAll(30000);
+    }
 }
 
 void SimulationPage::applyPreset(int index) {
-    // Zhang et al. 2025: calibrated values (section "DEM model of the study")
-    // and the screening ranges of their Table 3.
-    struct P {
-        double sn, st, sigma, tau, scale;
+    const ParameterSet& p = presets_[static_cast<std::size_t>(std::clamp(index, 0, static_cast<int>(presets_.size()) - 1))];
+    QDoubleSpinBox* boxes[] = {sn_, st_, sigma_, tau_, scale_};
+    for (int i = 0; i < 5; ++i) boxes[i]->setValue(p.get(kFactors[i].key, 0.0) / kFactors[i].factor);
+}
+
+void SimulationPage::testKindChanged(int index) {
+    // The study's speeds (DESIGN.md section 1) in the lab's units.
+    const TestKind k = index == 2 ? TestKind::Torsion : index == 1 ? TestKind::Tension : TestKind::Bending;
+    const bool torsion = k == TestKind::Torsion;
+    speed_->setSuffix(torsion ? " °/min" : " mm/s");
+    speed_->setValue(torsion ? 360.0 : k == TestKind::Tension ? 0.05 : 5.0);
+    end_->setSuffix(torsion ? " °" : " mm");
+    end_->setToolTip(tr("Stop after this displacement or angle; 0 = %1")
+                         .arg(torsion ? tr("90 °") : k == TestKind::Tension ? tr("3 mm") : tr("8 mm")));
+    direction_->setEnabled(torsion);
+    span_->setEnabled(k == TestKind::Bending);
+    const LabAxes a = labAxes(k);
+    plot_->xAxis->setLabel(a.xLabel);
+    plot_->yAxis->setLabel(a.yLabel);
+    refillMeasured();
+}
+
+TestKind SimulationPage::kind() const {
+    const int i = test_->currentIndex();
+    return i == 2 ? TestKind::Torsion : i == 1 ? TestKind::Tension : TestKind::Bending;
+}
+
+SimulationPage::Inputs SimulationPage::inputs() const {
+    Inputs in;
+    const int pi = std::clamp(preset_->currentIndex(), 0, static_cast<int>(presets_.size()) - 1);
+    in.parameters = presets_[static_cast<std::size_t>(pi)];
+    // A factor the user left at the preset's shown value keeps the preset's
+    // exact SI value: 3.12 × 1e9 in floating point need not be the file's 3.12e9,
+    // and the page must give the same numbers as `petiolab simulate --preset`.
+    const QDoubleSpinBox* boxes[] = {sn_, st_, sigma_, tau_, scale_};
+    bool edited = false;
+    for (int i = 0; i < 5; ++i) {
+        const double exact = in.parameters.get(kFactors[i].key, 0.0);
+        const double shownPreset = std::round(exact / kFactors[i].factor * 1000.0) / 1000.0;
+        if (std::abs(boxes[i]->value() - shownPreset) < 0.5e-3) continue;
+        in.parameters.values[kFactors[i].key] = boxes[i]->value() * kFactors[i].factor;
+        edited = true;
+    }
+    if (edited) in.parameters.name += " (edited)";
+
+    in.geometry.length_m = length_->value() * 1e-3;
+    if (specimen_->currentIndex() == 1 && !section_.empty()) {
+        in.geometry.sectionPolygon_m = section_;
+        in.geometry.radiusKind = "polygon section of " + sectionLabel_.toStdString();
+    } else {
+        in.geometry.radius_m = radius_->value() * 1e-3;
+        in.geometry.radiusKind = "as given";
+    }
+    in.protocol.kind = kind();
+    const bool torsion = in.protocol.kind == TestKind::Torsion;
+    in.protocol.direction = torsion ? (direction_->currentIndex() == 1 ? TwistDirection::Right : TwistDirection::Left)
+                                    : TwistDirection::None;
+    in.protocol.span_m = span_->value() * 1e-3;
+    // Lab units to SI exactly as `petiolab simulate` converts them.
+    in.protocol.rateSi = torsion ? speed_->value() * std::numbers::pi / 180.0 / 60.0 : speed_->value() * 1e-3;
+    if (end_->value() > 0)
+        in.protocol.endDisplacement = torsion ? end_->value() * std::numbers::pi / 180.0 : end_->value() * 1e-3;
+    if (in.protocol.kind == TestKind::Bending && in.protocol.span_m >= in.geometry.length_m)
+        throw Error("the bending span (" + std::to_string(span_->value()) + " mm) must be shorter than the specimen");
+    in.settings.preset = quality_->currentText().toStdString();
+    in.settings.seed = static_cast<std::uint64_t>(seed_->value());
+    in.settings.threads = threads_->value();
+    return in;
+}
+
+int SimulationPage::run() {
+    if (job_ != 0) return 0;
+    Inputs in;
+    try {
+        in = inputs();
+    } catch (const std::exception& e) {
+        status_->setText(tr("cannot run: %1").arg(QString::fromStdString(e.what())));
+        return 0;
+    }
+    // The files of a run: runDemTest's outDir (curve CSV, bond breaks, summary
+    // JSON, exactly as `petiolab simulate --out` writes them) and the VTK
+    // series, in a temporary folder that lives as long as the run's result.
+    auto folder = std::make_shared<QTemporaryDir>();
+    if (!folder->isValid()) {
+        status_->setText(tr("cannot run: no temporary folder (%1)").arg(folder->errorString()));
+        return 0;
+    }
+    const std::filesystem::path outDir = std::filesystem::path(folder->path().toStdString()) / "run";
+    const std::filesystem::path vtkDir = outDir / "vtk";
+    in.settings.outDir = outDir;
+    const double end = in.protocol.endDisplacement > 0 ? in.protocol.endDisplacement
+                                                       : sim::VirtualTestOptions::defaultEndDisplacement(in.protocol.kind);
+    const int serial = ++serial_;
+    SimLiveCapture::Options co;
+    co.run = serial;
+    co.endDisplacement = end;
+    co.length_m = in.geometry.length_m;
+    auto capture = std::make_shared<SimLiveCapture>(this, [this](SimLiveFrame f) { showLive(f); }, co);
+    auto vtk = std::make_shared<SimVtkRecorder>(vtkDir, end);
+    in.settings.onSample = [capture, vtk](const sim::DemWorld& world, const Curve& soFar) {
+        capture->onSample(world, soFar);
+        vtk->onSample(world, soFar);
     };
-    static const P presets[] = {{2.0, 3.12, 15.0, 7.5, 1.17}, {1.0, 2.5, 10.0, 5.0, 1.0}, {5.0, 7.5, 20.0, 10.0, 1.5}};
-    const P& p = presets[std::clamp(index, 0, 2)];
-    sn_->setValue(p.sn);
-    st_->setValue(p.st);
-    sigma_->setValue(p.sigma);
-    tau_->setValue(p.tau);
-    scale_->setValue(p.scale);
+
+    result_.reset();  // nothing of an earlier run is shown as this one's
+    liveFrames_ = 0;
+    shownX_.clear();
+    shownY_.clear();
+    simGraph_->data()->clear();
+    simGraph_->setName(tr("simulated (running)"));
+    view_->clearFrame();
+    similarity_->clear();
+    const LabAxes a = labAxes(in.protocol.kind);
+    plot_->xAxis->setLabel(a.xLabel);
+    plot_->yAxis->setLabel(a.yLabel);
+    drawMeasured();
+
+    auto report = std::make_shared<sim::DemRunReport>();
+    const Inputs jobInputs = in;
+    const QString title = tr("Simulate %1 (%2)").arg(test_->currentText(), quality_->currentText());
+    job_ = jobs_.start(
+        title,
+        [jobInputs, report](Feedback& fb) {
+            *report = sim::runDemTest(jobInputs.parameters, jobInputs.geometry, jobInputs.protocol, jobInputs.settings, fb);
+        },
+        [this, report, in, folder, outDir, vtkDir, capture] {
+            auto r = std::make_shared<FinishedRun>();
+            r->report = *report;
+            r->inputs = in;
+            r->inputs.settings.onSample = nullptr;
+            r->folder = folder;
+            r->outDir = outDir;
+            r->vtkDir = vtkDir;
+            r->finalFrame = capture->lastParticleFrame();
+            finish(r);
+        },
+        [this](const QString& e) { status_->setText(tr("simulation failed: %1").arg(e)); });
+    status_->setText(tr("running %1…").arg(title));
+    setButtons();
+    return job_;
+}
+
+void SimulationPage::cancel() {
+    if (job_ != 0) jobs_.cancel(job_);
+}
+
+void SimulationPage::jobEnded(int id) {
+    if (id != job_ || job_ == 0) return;
+    const JobManager::Job* j = jobs_.job(id);
+    job_ = 0;
+    setButtons();
+    if (j && j->state == JobManager::State::Cancelled) {
+        // The partial curve stays visible, labelled as such; there is no result.
+        simGraph_->setName(tr("simulated (cancelled, partial)"));
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+        status_->setText(tr("cancelled: the run was stopped; nothing to export (the partial curve is not a result)"));
+        emit runFinished(false);
+    } else if (j && j->state == JobManager::State::Failed) {
+        simGraph_->setName(tr("simulated (failed)"));
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+        emit runFinished(false);
+    }
+}
+
+void SimulationPage::showLive(const SimLiveFrame& f) {
+    if (f.run != serial_ || job_ == 0) return;  // a frame of an older run, or one after the end
+    ++liveFrames_;
+    showCurve(f.x_lab, f.y_lab);
+    if (f.hasParticles) view_->showFrame(f);
+}
+
+void SimulationPage::showCurve(const std::vector<double>& x, const std::vector<double>& y) {
+    shownX_ = x;
+    shownY_ = y;
+    simGraph_->setData(QVector<double>(x.begin(), x.end()), QVector<double>(y.begin(), y.end()), true);
+    plot_->rescaleAxes();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void SimulationPage::finish(const std::shared_ptr<FinishedRun>& r) {
+    result_ = r;
+    const Curve& c = r->report.test.curve;
+    const double xf = 1.0 / parseUnit(c.xAxis.labUnit).toSI, yf = 1.0 / parseUnit(c.yAxis.labUnit).toSI;
+    std::vector<double> x(c.x.size()), y(c.y.size());
+    for (std::size_t i = 0; i < c.x.size(); ++i) x[i] = c.x[i] * xf;
+    for (std::size_t i = 0; i < c.y.size(); ++i) y[i] = c.y[i] * yf;
+    simGraph_->setName(tr("simulated"));
+    showCurve(x, y);
+    view_->showFrame(r->finalFrame);
+    const auto& rep = r->report;
+    QString text = tr("%1 spheres, %2 bonds (%3 broken), %4 steps, speed-up %5, %6 s")
+                       .arg(rep.info.particles)
+                       .arg(rep.info.bonds)
+                       .arg(rep.events.size())
+                       .arg(static_cast<long>(rep.diagnostics.at("steps")))
+                       .arg(rep.speedup, 0, 'g', 4)
+                       .arg(rep.wall_s, 0, 'f', 2);
+    for (const auto& [k, v] : rep.test.features) text += QString("\n%1 = %2").arg(QString::fromStdString(k)).arg(v, 0, 'g', 5);
+    text += rep.test.quasiStatic ? tr("\nquasi-static: yes") : tr("\nquasi-static: NO");
+    for (const auto& w : rep.test.warnings) text += "\n" + tr("warning: ") + QString::fromStdString(w);
+    text += "\n" + tr("specimen: %1").arg(QString::fromStdString(r->inputs.geometry.radiusKind));
+    status_->setText(text);
+    drawMeasured();
+    setButtons();
+    emit runFinished(true);
+}
+
+void SimulationPage::setButtons() {
+    const bool running = job_ != 0;
+    run_->setEnabled(!running);
+    cancel_->setEnabled(running);
+    const bool done = result_ != nullptr;
+    exportCsv_->setEnabled(done);
+    exportJson_->setEnabled(done);
+    exportVtk_->setEnabled(done);
+}
+
+void SimulationPage::setSectionFrom(const imaging::SectionResult* r) {
+    section_.clear();
+    sectionLabel_.clear();
+    if (r != nullptr && r->scaleKnown && !r->contours.empty() && !r->contours.front().isHole) {
+        const auto& outline = r->contours.front().m;
+        // At most 512 vertices (every k-th point of the outline): the solver
+        // tests every candidate sphere against every edge, and pixel outlines of
+        // large images have thousands of points a few µm apart.
+        const std::size_t step = std::max<std::size_t>(1, (outline.size() + 511) / 512);
+        for (std::size_t i = 0; i < outline.size(); i += step)
+            section_.emplace_back(outline[i].x - r->geometry.centroid.x, outline[i].y - r->geometry.centroid.y);
+        sectionLabel_ = QString::fromStdString(r->image);
+    }
+    while (specimen_->count() > 1) specimen_->removeItem(1);
+    if (!section_.empty())
+        specimen_->addItem(tr("section of %1 (%2 vertices, %3 mm²)")
+                               .arg(sectionLabel_)
+                               .arg(section_.size())
+                               .arg(r->geometry.area * 1e6, 0, 'g', 4));
+}
+
+void SimulationPage::refillMeasured() {
+    const QString keep = measured_->currentData().toString();
+    measured_->blockSignals(true);
+    measured_->clear();
+    measured_->addItem(tr("(none)"), QString());
+    if (doc_.isOpen()) {
+        for (const auto& t : doc_.study().tests) {
+            if (t.kind != kind() || t.curve.empty()) continue;
+            QString label = QString::fromStdString(t.id);
+            if (const Specimen* s = doc_.study().findSpecimen(t.specimenId))
+                label += QString(" (%1, %2)").arg(QString::fromStdString(s->part), QString::fromStdString(s->moistureGroup));
+            measured_->addItem(label, QString::fromStdString(t.id));
+        }
+    }
+    const int i = measured_->findData(keep);
+    measured_->setCurrentIndex(i >= 0 ? i : 0);
+    measured_->blockSignals(false);
+    drawMeasured();
+}
+
+bool SimulationPage::setMeasuredTest(const std::string& testId) {
+    const int i = measured_->findData(QString::fromStdString(testId));
+    if (i < 0) return false;
+    measured_->setCurrentIndex(i);
+    drawMeasured();
+    return true;
+}
+
+void SimulationPage::drawMeasured() {
+    measGraph_->data()->clear();
+    similarity_->clear();
+    const std::string id = measured_->currentData().toString().toStdString();
+    const TestRecord* t = id.empty() ? nullptr : doc_.test(id);
+    if (t == nullptr || t->curve.empty()) {
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+        return;
+    }
+    // Shown in the solver's lab units so the two curves share the axes.
+    const LabAxes a = labAxes(t->kind);
+    const Unit ux = unitOf(a.xUnit), uy = unitOf(a.yUnit);
+    const Curve meas = t->kind == TestKind::Torsion ? magnitudes(t->curve) : t->curve;
+    QVector<double> x, y;
+    for (std::size_t i = 0; i < meas.size(); ++i) {
+        x << ux.fromSi(meas.x[i]);
+        y << uy.fromSi(meas.y[i]);
+    }
+    measGraph_->setData(x, y, true);
+    measGraph_->setName(tr("measured %1").arg(QString::fromStdString(id)));
+    plot_->rescaleAxes();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+    if (!result_ || result_->inputs.protocol.kind != t->kind) return;
+    // DESIGN.md section 1: R_k over the 500 points before the maximum, R_f of the peaks.
+    const Curve& sim = result_->report.test.curve;
+    const double pm = peakOf(meas), ps = peakOf(sim);
+    QString text;
+    try {
+        const fitting::CurveSimilarity s = fitting::curveSimilarity(meas, magnitudes(sim));
+        text = tr("R_k = %1 (%2 points before the peak)").arg(s.rk, 0, 'f', 3).arg(s.points);
+    } catch (const std::exception& e) {
+        text = tr("R_k: n/a (%1)").arg(QString::fromStdString(e.what()));
+    }
+    try {
+        text += tr("; R_f = %1 % (peak measured %2, simulated %3 %4)")
+                    .arg(fitting::relativeErrorPercent(pm, ps), 0, 'f', 2)
+                    .arg(uy.fromSi(pm), 0, 'g', 4)
+                    .arg(uy.fromSi(ps), 0, 'g', 4)
+                    .arg(QString::fromUtf8(a.yUnit));
+    } catch (const std::exception& e) {
+        text += tr("; R_f: n/a (%1)").arg(QString::fromStdString(e.what()));
+    }
+    similarity_->setText(text);
+}
+
+void SimulationPage::exportCurveCsv(const std::filesystem::path& file) const {
+    if (!result_) throw Error("no finished simulation to export");
+    copyAtomically(result_->outDir / (toString(result_->inputs.protocol.kind) + "_curve.csv"), file);
+}
+
+void SimulationPage::exportSummaryJson(const std::filesystem::path& file) const {
+    if (!result_) throw Error("no finished simulation to export");
+    // The CLI's summary (sim::summaryJson), with the files it lists named
+    // without the page's temporary folder, which goes with the next run.
+    sim::DemRunReport rep = result_->report;
+    for (auto& f : rep.files) f = std::filesystem::path(f).filename().string();
+    writeFileAtomically(file, sim::summaryJson(rep, result_->inputs.protocol, result_->inputs.geometry,
+                                               result_->inputs.parameters.name));
+}
+
+std::vector<std::filesystem::path> SimulationPage::exportVtk(const std::filesystem::path& folder) const {
+    if (!result_) throw Error("no finished simulation to export");
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw Error("cannot create the export folder: " + ec.message(), folder.string());
+    std::vector<std::filesystem::path> written;
+    if (!std::filesystem::is_directory(result_->vtkDir)) throw Error("the run wrote no VTK frames", result_->vtkDir.string());
+    // The .pvd collections name their .vtp files relative to themselves: copy flat.
+    for (const auto& e : std::filesystem::directory_iterator(result_->vtkDir)) {
+        const auto ext = e.path().extension();
+        if (ext != ".vtp" && ext != ".pvd") continue;
+        copyAtomically(e.path(), folder / e.path().filename());
+        written.push_back(folder / e.path().filename());
+    }
+    const auto breaks = result_->outDir / (toString(result_->inputs.protocol.kind) + "_bond_breaks.csv");
+    if (std::filesystem::exists(breaks)) {
+        copyAtomically(breaks, folder / breaks.filename());
+        written.push_back(folder / breaks.filename());
+    }
+    std::sort(written.begin(), written.end());
+    return written;
+}
+
+void SimulationPage::exportDialog(int what) {
+    try {
+        if (what == 2) {
+            const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the VTK series to"));
+            if (dir.isEmpty()) return;
+            const auto files = exportVtk(dir.toStdString());
+            status_->setText(tr("wrote %1 files to %2").arg(files.size()).arg(dir));
+            return;
+        }
+        const QString f = QFileDialog::getSaveFileName(this, what == 0 ? tr("Export the curve") : tr("Export the summary"),
+                                                       QString(), what == 0 ? tr("CSV (*.csv)") : tr("JSON (*.json)"));
+        if (f.isEmpty()) return;
+        if (what == 0) exportCurveCsv(f.toStdString());
+        else exportSummaryJson(f.toStdString());
+        status_->setText(tr("wrote %1").arg(f));
+    } catch (const std::exception& e) {
+        status_->setText(tr("export failed: %1").arg(QString::fromStdString(e.what())));
+    }
 }
 
 }  // namespace petiolab::app

@@ -1,0 +1,299 @@
+// Widget tests of the Simulation page (issue 7), offscreen.
+//
+// What is checked, and against what:
+//  - a run started with the Run button gives exactly the curve and peak of a
+//    direct sim::runDemTest call with the same inputs written out here by hand
+//    (the function `petiolab simulate` calls; same seed and threads => the solver
+//    is deterministic, so equality is exact), its exported curve CSV is byte for
+//    byte what writeCurveCsv (the CLI's --out writer) makes of that curve, and the
+//    specimen view shows the bending fixtures where the protocol puts them
+//    (supports at (L ∓ span)/2, indenter at L/2, lowered by the end deflection);
+//  - a cancelled run ends Cancelled, leaves no result and nothing to export, and
+//    a new run afterwards completes;
+//  - the event loop keeps turning while a simulation runs (longest gap between
+//    20 ms timer ticks under 500 ms: responsiveness, not speed);
+//  - the overlay's R_f is DESIGN.md's |F_meas − F_sim| / F_meas × 100 % of the
+//    two peaks, and the page with a finished run is rendered to a PNG.
+#include <QtTest>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTimer>
+#include <qcustomplot.h>
+
+#include "GuiTestStudy.h"
+#include "app/gui/JobDock.h"
+#include "app/gui/JobManager.h"
+#include "app/gui/MainWindow.h"
+#include "app/gui/SimulationPage.h"
+#include "app/gui/SpecimenView.h"
+#include "app/gui/StudyDocument.h"
+#include "core/AtomicFile.h"
+#include "core/CurveCsv.h"
+#include "core/Error.h"
+#include "sim/DemRun.h"
+#include "sim/ModelParameters.h"
+
+using namespace petiolab;
+using namespace petiolab::app;
+using namespace petiolab::guitest;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::unique_ptr<MainWindow> makeWindow() {
+    auto w = std::make_unique<MainWindow>();
+    w->setInteractive(false);
+    w->unsavedPolicy = [] { return MainWindow::SaveChoice::Discard; };
+    w->recoveryPolicy = [] { return false; };
+    w->resize(1280, 860);
+    w->show();
+    w->pages()->setCurrentWidget(w->simulationPage());
+    return w;
+}
+
+// The small bending run of these tests: 20 mm specimen, radius 2 mm, span
+// 14 mm, 1 mm deflection at the study's 5 mm/s, coarse resolution, seed 1.
+void smallBending(SimulationPage& p, int presetIndex = 0) {
+    p.testCombo()->setCurrentIndex(0);
+    p.presetCombo()->setCurrentIndex(presetIndex);
+    p.lengthSpin()->setValue(20.0);
+    p.radiusSpin()->setValue(2.0);
+    p.spanSpin()->setValue(14.0);
+    p.endSpin()->setValue(1.0);
+    p.speedSpin()->setValue(5.0);
+    p.qualityCombo()->setCurrentText("coarse");
+    p.seedSpin()->setValue(1);
+    p.threadsSpin()->setValue(1);
+}
+
+// The same run spelled out for sim::runDemTest, as `petiolab simulate --test
+// bending --preset study-calibrated --radius-mm 2 --length-mm 20 --span-mm 14
+// --end 1 --quality coarse --seed 1` builds it.
+sim::DemRunReport directSmallBending() {
+    SpecimenGeometry g;
+    g.length_m = 20.0 * 1e-3;
+    g.radius_m = 2.0 * 1e-3;
+    g.radiusKind = "as given";
+    SimulationProtocol p;
+    p.kind = TestKind::Bending;
+    p.span_m = 14.0 * 1e-3;
+    p.rateSi = 5.0 * 1e-3;
+    p.endDisplacement = 1.0 * 1e-3;
+    sim::DemRunSettings s;
+    s.preset = "coarse";
+    s.seed = 1;
+    s.threads = 1;
+    NullFeedback fb;
+    return sim::runDemTest(sim::loadPreset("study-calibrated"), g, p, s, fb);
+}
+
+bool waitForRun(SimulationPage& page, int timeoutMs = 60000) {
+    QElapsedTimer t;
+    t.start();
+    while (page.isRunning() && t.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    return !page.isRunning();
+}
+
+}  // namespace
+
+class SimulationPageTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("PetioLabTest");
+        QCoreApplication::setApplicationName("petiolab-gui-test");
+    }
+
+    void runViaPageGivesTheCliNumbers() {
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        smallBending(page);
+        QVERIFY(!page.exportCsvButton()->isEnabled());
+        QSignalSpy finished(&page, &SimulationPage::runFinished);
+        page.runButton()->click();
+        QVERIFY(page.isRunning());
+        QVERIFY(!page.runButton()->isEnabled());
+        QVERIFY(waitForRun(page));
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.first().first().toBool(), true);
+        QCOMPARE(w->jobs().jobs().back()->state, JobManager::State::Done);
+        const SimulationPage::FinishedRun* r = page.result();
+        QVERIFY(r != nullptr);
+        QVERIFY(page.exportCsvButton()->isEnabled());
+        QVERIFY(page.liveFramesShown() >= 1);
+
+        const sim::DemRunReport direct = directSmallBending();
+        const Curve& a = r->report.test.curve;
+        const Curve& b = direct.test.curve;
+        QCOMPARE(a.x.size(), b.x.size());
+        QVERIFY(a.x == b.x);
+        QVERIFY(a.y == b.y);
+        QCOMPARE(r->report.test.features.at("peak_force_N"), direct.test.features.at("peak_force_N"));
+        QVERIFY(direct.test.features.at("peak_force_N") > 0);
+        // The plot shows that curve in lab units (mm, N).
+        QCOMPARE(page.shownCurveX().size(), b.x.size());
+        QCOMPARE(page.shownCurveX().back(), b.x.back() * 1e3);
+        QCOMPARE(page.shownCurveY().back(), b.y.back());
+
+        // Export: the curve CSV is the CLI's file (writeCurveCsv of the same curve).
+        const fs::path out = testRoot() / "sim-export";
+        fs::remove_all(out);
+        fs::create_directories(out);
+        page.exportCurveCsv(out / "page_curve.csv");
+        writeCurveCsv(out / "direct_curve.csv", b);
+        QCOMPARE(readFile(out / "page_curve.csv"), readFile(out / "direct_curve.csv"));
+        page.exportSummaryJson(out / "summary.json");
+        const nlohmann::json summary = nlohmann::json::parse(readFile(out / "summary.json"));
+        QCOMPARE(summary["features"]["peak_force_N"].get<double>(), direct.test.features.at("peak_force_N"));
+        QCOMPARE(summary["preset"].get<std::string>(), std::string("coarse"));
+        // VTK: one frame at the start and one per 1/20 of the deflection (21),
+        // spheres and bonds each, their two .pvd collections, the bond breaks CSV.
+        const auto files = page.exportVtk(out / "vtk");
+        QCOMPARE(static_cast<int>(files.size()), 2 * 21 + 2 + 1);
+        QVERIFY(fs::exists(out / "vtk" / "specimen_spheres.pvd"));
+        QVERIFY(readFile(out / "vtk" / "specimen_spheres.pvd").find("specimen_spheres_00020.vtp") != std::string::npos);
+
+        // The side view: every sphere, and the fixtures where the protocol puts them.
+        const SpecimenView& view = *page.specimenView();
+        QCOMPARE(view.shownParticles(), direct.info.particles);
+        QVERIFY(r->finalFrame.final);
+        QCOMPARE(r->finalFrame.fixtures.size(), std::size_t(3));
+        QCOMPARE(r->finalFrame.fixtures[0].x_mm, (20.0 - 14.0) / 2);
+        QCOMPARE(r->finalFrame.fixtures[1].x_mm, (20.0 + 14.0) / 2);
+        QCOMPARE(r->finalFrame.fixtures[2].x_mm, 10.0);
+        // The spheres under the indenter follow it: the largest |x − x0| is about
+        // the 1 mm deflection (not far beyond: the specimen is not thrown about).
+        QVERIFY2(view.displacementMax_mm() > 0.5 && view.displacementMax_mm() < 1.5,
+                 qPrintable(QString::number(view.displacementMax_mm())));
+    }
+
+    void cancelIsCleanAndANewRunWorks() {
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        // A run long enough to be caught midway: 70 mm at the default resolution, 8 mm.
+        page.testCombo()->setCurrentIndex(0);
+        page.lengthSpin()->setValue(70.0);
+        page.radiusSpin()->setValue(2.5);
+        page.spanSpin()->setValue(50.0);
+        page.endSpin()->setValue(0.0);
+        page.qualityCombo()->setCurrentText("default");
+        const int id = page.run();
+        QVERIFY(id != 0);
+        QElapsedTimer t;
+        t.start();
+        while (page.liveFramesShown() < 2 && t.elapsed() < 30000) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        QVERIFY(page.liveFramesShown() >= 2);
+        QVERIFY(page.isRunning());
+        // Cancel from the job dock, as a user would.
+        auto* button = w->jobDock()->findChild<QPushButton*>(QString("cancel%1").arg(id));
+        QVERIFY(button != nullptr);
+        button->click();
+        QVERIFY(waitForRun(page, 10000));
+        QCOMPARE(w->jobs().job(id)->state, JobManager::State::Cancelled);
+        QVERIFY(page.result() == nullptr);
+        QVERIFY(!page.exportCsvButton()->isEnabled());
+        QVERIFY_THROWS_EXCEPTION(petiolab::Error, page.exportCurveCsv(testRoot() / "never.csv"));
+        QVERIFY(page.runButton()->isEnabled());
+        QVERIFY(!page.cancelButton()->isEnabled());
+        QVERIFY2(page.statusLabel()->text().contains("cancelled"), qPrintable(page.statusLabel()->text()));
+        const double partialEnd = page.shownCurveX().empty() ? 0.0 : page.shownCurveX().back();
+        QVERIFY(partialEnd < 8.0);  // stopped short of the 8 mm end
+        // Nothing of the cancelled run arrives later.
+        const std::size_t shown = page.shownCurveX().size();
+        QTest::qWait(200);
+        QCOMPARE(page.shownCurveX().size(), shown);
+
+        // A new run works and is a result.
+        smallBending(page);
+        QSignalSpy finished(&page, &SimulationPage::runFinished);
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page));
+        QCOMPARE(finished.count(), 1);
+        QVERIFY(page.result() != nullptr);
+        QCOMPARE(page.result()->report.test.curve.x.back(), directSmallBending().test.curve.x.back());
+        QVERIFY(page.exportCsvButton()->isEnabled());
+    }
+
+    void eventLoopTurnsWhileSimulating() {
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        smallBending(page);
+        page.lengthSpin()->setValue(40.0);
+        page.spanSpin()->setValue(30.0);
+        page.endSpin()->setValue(3.0);
+        page.qualityCombo()->setCurrentText("default");
+        int ticks = 0;
+        qint64 maxGap = 0;
+        QElapsedTimer sinceTick;
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, [&] {
+            ++ticks;
+            maxGap = std::max(maxGap, sinceTick.restart());
+        });
+        sinceTick.start();
+        timer.start(20);
+        QElapsedTimer elapsed;
+        elapsed.start();
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page, 120000));
+        timer.stop();
+        QVERIFY(page.result() != nullptr);
+        const QString info = QString("%1 ticks in %2 ms, longest gap %3 ms, %4 live frames")
+                                 .arg(ticks)
+                                 .arg(elapsed.elapsed())
+                                 .arg(maxGap)
+                                 .arg(page.liveFramesShown());
+        qInfo("%s", qPrintable(info));
+        QVERIFY2(ticks >= 5 && maxGap < 500, qPrintable(info));
+    }
+
+    void overlayAndPngAfterAFinishedRun() {
+        const fs::path dir = sampleStudy();
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(dir));
+        w->pages()->setCurrentWidget(w->simulationPage());
+        SimulationPage& page = *w->simulationPage();
+        // breakable-demo (preset 3): the bonds break, so the view has red segments.
+        smallBending(page, 3);
+        page.lengthSpin()->setValue(70.0);
+        page.radiusSpin()->setValue(2.5);
+        page.spanSpin()->setValue(50.0);
+        page.endSpin()->setValue(0.0);
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page, 120000));
+        QVERIFY(page.result() != nullptr);
+        // The first measured bending test of the sample study.
+        std::string testId;
+        for (const auto& t : w->document().study().tests)
+            if (t.kind == TestKind::Bending && !t.curve.empty()) {
+                testId = t.id;
+                break;
+            }
+        QVERIFY(!testId.empty());
+        QVERIFY(page.setMeasuredTest(testId));
+        const TestRecord* t = w->document().test(testId);
+        double fm = 0;
+        for (double y : t->curve.y) fm = std::max(fm, std::abs(y));
+        const double fs_ = page.result()->report.test.features.at("peak_force_N");
+        const double rf = std::abs(fm - fs_) / fm * 100.0;  // DESIGN.md section 1
+        const QString text = page.similarityLabel()->text();
+        QVERIFY2(text.contains(QString("R_f = %1 %").arg(rf, 0, 'f', 2)), qPrintable(text));
+        QVERIFY2(text.contains("R_k = "), qPrintable(text));
+        QTest::qWait(100);
+        const QString file = QString::fromStdString((testRoot() / "page-simulation-run.png").string());
+        QVERIFY(w->grab().save(file));
+        QVERIFY(QImage(file).width() >= 1000);
+        qInfo("%s broken bonds shown: %d", qPrintable(text), page.specimenView()->shownBrokenBonds());
+    }
+};
+
+QTEST_MAIN(SimulationPageTest)
+#include "simulation_test.moc"
