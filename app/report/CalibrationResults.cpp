@@ -8,6 +8,7 @@
 
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 #include "core/AtomicFile.h"
+#include "core/CurveCsv.h"
 #include "core/Error.h"
 
 namespace petiolab::app {
@@ -191,20 +192,48 @@ CalibrationResults calibrationResultsOf(const CalibrationWorkflowResult& w, cons
 void attachOverlaysFromCache(CalibrationResults& r, const Study& study) {
     r.overlays.clear();
     if (r.folder.empty() || !r.json.contains("optimum")) return;
+    std::set<std::string> heldOutTests, calibratedTests;
+    if (r.json.contains("validation"))
+        for (const auto& v : r.json["validation"]) heldOutTests.insert(v.value("test", ""));
+    for (const auto& id : r.targetIds()) calibratedTests.insert(id.substr(0, id.find('.')));
+    // Newer calibrations write the curves they compared into calibration/curves/.
+    std::set<int> fromFiles;
+    std::error_code fec;
+    for (const auto* tests : {&heldOutTests, &calibratedTests})
+        for (const auto& test : *tests) {
+            const auto sim = r.folder / "curves" / (test + "_simulated.csv");
+            if (!std::filesystem::exists(sim, fec)) continue;
+            try {
+                CalibrationOverlay o;
+                o.test = test;
+                o.role = tests == &heldOutTests ? "validation" : "calibration target";
+                o.simulated = readCurveCsv(sim, kindOfLabel(test));
+                const auto meas = r.folder / "curves" / (test + "_measured.csv");
+                if (std::filesystem::exists(meas, fec)) o.measured = readCurveCsv(meas, kindOfLabel(test));
+                else if (const Curve* m = firstCurveOf(study, kindOfLabel(test))) o.measured = *m;
+                fromFiles.insert(static_cast<int>(kindOfLabel(test)));
+                r.overlays.push_back(std::move(o));
+            } catch (const Error&) {
+                continue;  // fall back to the run cache below
+            }
+        }
     const auto optimum = r.json["optimum"].value("values", json::object()).get<std::map<std::string, double>>();
     const auto cache = r.folder / "cache";
     std::error_code ec;
-    if (!std::filesystem::is_directory(cache, ec)) return;
+    const auto sortOverlays = [&r] {
+        std::sort(r.overlays.begin(), r.overlays.end(), [](const CalibrationOverlay& a, const CalibrationOverlay& b) {
+            return a.role != b.role ? a.role > b.role : a.test < b.test;  // validation first
+        });
+    };
+    if (!std::filesystem::is_directory(cache, ec)) return sortOverlays();
     // Sorted file names: the same entry is picked every time.
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(cache, ec))
         if (e.path().extension() == ".json") files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    std::set<std::string> heldOut, calibrated;
-    if (r.json.contains("validation"))
-        for (const auto& v : r.json["validation"]) heldOut.insert(v.value("test", ""));
-    for (const auto& id : r.targetIds()) calibrated.insert(id.substr(0, id.find('.')));
-    std::set<int> done;
+    const std::set<std::string>& heldOut = heldOutTests;
+    const std::set<std::string>& calibrated = calibratedTests;
+    std::set<int> done = fromFiles;
     for (const auto& f : files) {
         try {
             const json entry = json::parse(readFile(f));
@@ -231,9 +260,7 @@ void attachOverlaysFromCache(CalibrationResults& r, const Study& study) {
             continue;  // an unreadable cache entry is the cache's business (it reruns it), not an overlay
         }
     }
-    std::sort(r.overlays.begin(), r.overlays.end(), [](const CalibrationOverlay& a, const CalibrationOverlay& b) {
-        return a.role != b.role ? a.role > b.role : a.test < b.test;  // validation first
-    });
+    sortOverlays();
 }
 
 }  // namespace petiolab::app

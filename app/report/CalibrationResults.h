@@ -68,10 +68,11 @@ std::optional<std::filesystem::path> calibrationFolderOf(const Study& study);
 // overlays come from the run's own simulated curves.
 CalibrationResults calibrationResultsOf(const CalibrationWorkflowResult& result, const std::string& summaryText);
 
-// Overlays for results read from disk: the simulated curves of the runs at
-// the calibrated optimum are found in the run cache (<folder>/cache, whose
-// entries carry their full input), the measured curve is the study's first
-// curve of the same test kind (the one the calibration used for R_k).
+// Overlays for results read from disk: the curves the calibration wrote into
+// <folder>/curves/<test>_simulated.csv and _measured.csv when present; else
+// the simulated curves of the runs at the calibrated optimum, found in the
+// run cache (<folder>/cache, whose entries carry their full input), beside
+// the study's first curve of the same test kind.
 void attachOverlaysFromCache(CalibrationResults& results, const Study& study);
 
 }  // namespace petiolab::app

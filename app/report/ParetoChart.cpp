@@ -21,8 +21,9 @@ QCPItemStraightLine* horizontal(QCustomPlot& plot, double y, const QColor& colou
     auto* text = new QCPItemText(&plot);
     text->position->setType(QCPItemPosition::ptAxisRectRatio);
     text->position->setTypeY(QCPItemPosition::ptPlotCoords);
-    text->position->setCoords(0.99, y);
-    text->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
+    // Left end: the legend sits top right and would hide a label there.
+    text->position->setCoords(0.01, y);
+    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
     text->setText(label);
     text->setColor(colour);
     return line;

@@ -135,9 +135,10 @@ ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationRes
         for (const auto& t : r.json.value("targets", json::array()))
             if (t.value("id", "") == targetId) target = t.value("measured", target);
         if (std::isfinite(target) && target > lo && target < hi) {
-            isoLine(plot, *map->data(), target, QPen(Qt::black, 2.0, Qt::DashLine));
+            // Solid: the contour is many short segments, a dash pattern restarts on each.
+            isoLine(plot, *map->data(), target, QPen(Qt::black, 2.0));
             auto* legendLine = new QCPGraph(plot.xAxis, plot.yAxis);
-            legendLine->setPen(QPen(Qt::black, 2.0, Qt::DashLine));
+            legendLine->setPen(QPen(Qt::black, 2.0));
             legendLine->setName(QString("measured target %1").arg(target, 0, 'g', 4));
         }
 

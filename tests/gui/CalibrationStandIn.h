@@ -53,8 +53,11 @@ public:
             peak = torque_Nmm * 1e-3;  // curves are SI: N·m
             xEnd = 1.0;                // rad
         }
-        r.curve.xAxis.quantity = q.protocol.kind == TestKind::Torsion ? "angle" : "displacement";
-        r.curve.yAxis.quantity = q.protocol.kind == TestKind::Torsion ? "torque" : "force";
+        const bool torsion = q.protocol.kind == TestKind::Torsion;
+        r.curve.xAxis = {torsion ? "angle" : "displacement", torsion ? Dimension::Angle : Dimension::Length,
+                         torsion ? "rad" : "m"};
+        r.curve.yAxis = {torsion ? "torque" : "force", torsion ? Dimension::Torque : Dimension::Force,
+                         torsion ? "N·m" : "N"};
         for (int i = 0; i <= 600; ++i) {
             r.curve.x.push_back(xEnd * i / 600.0);
             r.curve.y.push_back(peak * i / 600.0);
