@@ -7,5 +7,7 @@ target_link_libraries(petiolab_sim
 if(OpenMP_CXX_FOUND)
   target_link_libraries(petiolab_sim PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# sqrt without the errno branch in the force loops (nothing in sim/ reads errno).
+target_compile_options(petiolab_sim PRIVATE -fno-math-errno)
 # Lets a build run from anywhere find resources/presets (overridable with PETIOLAB_PRESETS).
 target_compile_definitions(petiolab_sim PRIVATE PETIOLAB_SOURCE_DIR_FOR_PRESETS="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 // laws are small interchangeable classes, registered by name in LawRegistry).
 // Convention: body i and body j, unit normal n from i to j, the law returns the
 // force acting on j (the force on i is its opposite).
+#include <cmath>
 #include <string>
 
 #include "sim/Material.h"
@@ -49,11 +50,11 @@ public:
 // Keeps the stored tangential spring in the current tangent plane without
 // changing its length (the contact frame turns with the particles).
 inline void projectOntoTangentPlane(Vec3& spring, const Vec3& normal) {
-    const double len = spring.norm();
-    if (len == 0.0) return;
+    const double len2 = spring.squaredNorm();
+    if (len2 == 0.0) return;
     spring -= spring.dot(normal) * normal;
-    const double newLen = spring.norm();
-    if (newLen > 0.0) spring *= len / newLen;
+    const double newLen2 = spring.squaredNorm();
+    if (newLen2 > 0.0) spring *= std::sqrt(len2 / newLen2);
 }
 
 }  // namespace petiolab::sim

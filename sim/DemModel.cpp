@@ -64,7 +64,7 @@ DemModel buildDemModel(const ModelParameters& m, const SpecimenGeometry& g, cons
     out.massScale = massScale;
     out.rayleighStep_s = rayleighTimeStep(out.world->particles().minRadius(), m.density_kg_per_m3 * massScale,
                                           m.shearModulus_Pa, m.poisson);
-    out.bondStep_s = bondCriticalTimeStep(out.world->particles(), out.world->bonds());
+    out.bondStep_s = bondCriticalTimeStep(*out.world);
     out.world->setTimeStep(std::min(m.rayleighFraction * out.rayleighStep_s, m.bondStepFraction * out.bondStep_s));
     return out;
 }

@@ -5,19 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "core/Error.h"
+#include "sim/ConstantTorqueRolling.h"
+#include "sim/HertzMindlinLaw.h"
 #include "sim/ParallelBondLaw.h"
 #include "sim/Parallel.h"
 
 namespace petiolab::sim {
-
-namespace {
-// Below this many items a loop runs on one thread: fork/join costs more than it
-// saves, and on a crowded machine spinning threads cost a lot more. The results
-// do not depend on it (every sum is formed in a fixed order).
-constexpr int kParallelMin = 4096;
-}  // namespace
 
 DemWorld::DemWorld(MaterialTable materials, std::unique_ptr<ContactLaw> contact, std::unique_ptr<RollingLaw> rolling,
                    std::unique_ptr<BondLaw> bond, WorldSettings settings)
@@ -34,6 +30,12 @@ DemWorld::DemWorld(MaterialTable materials, std::unique_ptr<ContactLaw> contact,
 void DemWorld::setThreads(int threads) {
     settings_.threads = std::max(1, threads);
     neighbors_.setThreads(settings_.threads);
+    neighbors_.setParallelThreshold(settings_.parallelThreshold);
+}
+
+void DemWorld::setParallelThreshold(int items) {
+    settings_.parallelThreshold = std::max(0, items);
+    neighbors_.setParallelThreshold(settings_.parallelThreshold);
 }
 
 void DemWorld::setTimeStep(double dt) {
@@ -69,10 +71,20 @@ int DemWorld::addBond(int i, int j, const BondProperties& props) {
     Bond b;
     b.i = std::min(i, j);
     b.j = std::max(i, j);
-    b.props = props;
-    b.area = std::numbers::pi * props.radius_m * props.radius_m;
-    b.polar = 0.5 * std::numbers::pi * std::pow(props.radius_m, 4);
-    b.axis = (particles_.x[b.j] - particles_.x[b.i]).normalized();
+    // Property sets repeat (one per material and radius): the last few are the
+    // likely match, and a miss only costs a table entry.
+    std::size_t k = bondConstants_.size();
+    for (std::size_t back = 0; back < std::min<std::size_t>(8, bondConstants_.size()); ++back)
+        if (bondConstants_[bondConstants_.size() - 1 - back].props == props) {
+            k = bondConstants_.size() - 1 - back;
+            break;
+        }
+    if (k == bondConstants_.size()) bondConstants_.push_back(BondConstants::from(props));
+    b.property = static_cast<std::uint32_t>(k);
+    if (!bonds_.empty()) {
+        const Bond& last = bonds_.back();
+        if (b.i < last.i || (b.i == last.i && b.j <= last.j)) bondsSorted_ = false;
+    }
     bonds_.push_back(b);
     initialized_ = false;
     return static_cast<int>(bonds_.size()) - 1;
@@ -81,37 +93,86 @@ int DemWorld::addBond(int i, int j, const BondProperties& props) {
 void DemWorld::initialize() {
     if (!(settings_.timeStep_s > 0.0)) throw Error("set a positive time step before running");
     const int n = particles_.size();
-    neighbors_.setSkin(settings_.skinFraction * particles_.maxRadius());
-    neighbors_.build(particles_);
     const std::size_t nb = bonds_.size();
-    bondF_.assign(nb, Vec3::Zero());
-    bondTi_.assign(nb, Vec3::Zero());
-    bondTj_.assign(nb, Vec3::Zero());
-    bondPoint_.assign(nb, Vec3::Zero());
-    justBroke_.assign(nb, 0);
-    bondIncStart_.assign(static_cast<std::size_t>(n + 1), 0);
-    for (const Bond& b : bonds_) {
-        ++bondIncStart_[b.i + 1];
-        ++bondIncStart_[b.j + 1];
+    // Bonds by their lower sphere, each run sorted by the upper one.
+    bondRowStart_.assign(static_cast<std::size_t>(n + 1), 0);
+    for (const Bond& b : bonds_) ++bondRowStart_[static_cast<std::size_t>(b.i + 1)];
+    for (int i = 0; i < n; ++i) bondRowStart_[i + 1] += bondRowStart_[i];
+    bondOrder_.clear();
+    if (!bondsSorted_) {
+        bondOrder_.resize(nb);
+        for (std::size_t k = 0; k < nb; ++k) bondOrder_[k] = static_cast<int>(k);
+        std::stable_sort(bondOrder_.begin(), bondOrder_.end(), [&](int a, int b) {
+            return bonds_[a].i != bonds_[b].i ? bonds_[a].i < bonds_[b].i : bonds_[a].j < bonds_[b].j;
+        });
+        bondOrder_.shrink_to_fit();
     }
-    for (int i = 0; i < n; ++i) bondIncStart_[i + 1] += bondIncStart_[i];
-    bondInc_.resize(2 * nb);
-    std::vector<int> fill(bondIncStart_.begin(), bondIncStart_.end() - 1);
-    for (std::size_t k = 0; k < nb; ++k) {
-        bondInc_[fill[bonds_[k].i]++] = static_cast<int>(2 * k);
-        bondInc_[fill[bonds_[k].j]++] = static_cast<int>(2 * k + 1);
+    bondRolling_.assign(rolling_->keepsHistory() ? nb : 0, Vec3::Zero());
+    xPrev_ = particles_.x;
+    wallReaction_.assign(walls_.size(), Vec3::Zero());
+    if (wallContacts_.size() != walls_.size()) wallContacts_.assign(walls_.size(), WallContacts{});
+    lastPower_.assign(groups_.size() + walls_.size(), 0.0);
+    neighbors_.setSkin(settings_.skinFraction * particles_.maxRadius());
+    neighbors_.setParallelThreshold(settings_.parallelThreshold);
+    // The laws in use, called without virtual calls where they are the registered hot ones.
+    interact_ = &DemWorld::interactions<ContactLaw, RollingLaw, BondLaw>;
+    if (dynamic_cast<const HertzMindlinLaw*>(contact_.get()) && dynamic_cast<const ParallelBondLaw*>(bondLaw_.get())) {
+        if (dynamic_cast<const NoRolling*>(rolling_.get()))
+            interact_ = &DemWorld::interactions<HertzMindlinLaw, NoRolling, ParallelBondLaw>;
+        else if (dynamic_cast<const ConstantTorqueRolling*>(rolling_.get()))
+            interact_ = &DemWorld::interactions<HertzMindlinLaw, ConstantTorqueRolling, ParallelBondLaw>;
     }
-    const std::size_t nw = walls_.size();
-    if (wallHistory_.size() != nw * n) wallHistory_.assign(nw * n, ContactHistory{});
-    wallForce_.assign(nw * n, Vec3::Zero());
-    wallReaction_.assign(nw, Vec3::Zero());
-    lastPower_.assign(groups_.size() + nw, 0.0);
     initialized_ = true;
     applyKinematics(0.0);
+    rebuildNeighbours();
     incrementDt_ = 0.0;
+    resetForces();
     computeForces();
     incrementDt_ = settings_.timeStep_s;
     measureReactions();
+}
+
+void DemWorld::rebuildNeighbours() {
+    const Particles& p = particles_;
+    const int n = p.size();
+    PairExclusions ex;
+    ex.rowStart = &bondRowStart_;
+    if (bondsSorted_) ex.partner = [this](int s) { return bonds_[static_cast<std::size_t>(s)].j; };
+    else ex.partner = [this](int s) { return bonds_[static_cast<std::size_t>(bondOrder_[static_cast<std::size_t>(s)])].j; };
+    neighbors_.build(p, ex);
+    // Slabs as wide as the longest unbonded interaction; longer bonds run serially.
+    slabs_.build(p.x, 2.0 * p.maxRadius() + neighbors_.skin());
+    bondTail_.clear();
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        bonds_[k].serial = slabs_.adjacent(bonds_[k].i, bonds_[k].j) ? 0 : 1;
+        if (bonds_[k].serial) bondTail_.push_back(static_cast<int>(k));
+    }
+    // Spheres near each wall, with the history of those that stay near carried over.
+    const double skin = neighbors_.skin();
+    wallPointAtBuild_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        WallContacts& wc = wallContacts_[w];
+        WallContacts next;
+        std::size_t old = 0;
+        Wall grown = walls_[w];  // near = touching once everything has moved skin/2
+        grown.halfLength += skin;
+        for (int i = 0; i < n; ++i) {
+            if (!wallContact(grown, p.x[i], p.radius[i] + skin).touching) continue;
+            next.sphere.push_back(i);
+            while (old < wc.sphere.size() && wc.sphere[old] < i) ++old;
+            next.history.push_back(old < wc.sphere.size() && wc.sphere[old] == i ? wc.history[old] : ContactHistory{});
+        }
+        next.force.assign(next.sphere.size(), Vec3::Zero());
+        wc = std::move(next);
+        wallPointAtBuild_[w] = walls_[w].point;
+    }
+}
+
+bool DemWorld::needsRebuild() const {
+    const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        if ((walls_[w].point - wallPointAtBuild_[w]).squaredNorm() > limit2) return true;
+    return neighbors_.needsRebuild(particles_);
 }
 
 void DemWorld::applyKinematics(double dt) {
@@ -138,18 +199,25 @@ void DemWorld::step() {
     const double dt = settings_.timeStep_s;
     const int n = particles_.size();
     Particles& p = particles_;
-    const bool parallelWorth = n >= kParallelMin;
+    const bool parallelWorth = n >= settings_.parallelThreshold;
+    const Vec3 g = settings_.gravity;
+    // Half kick and drift; the force arrays are read for the last time here, so
+    // they are reset to the external loads in the same pass.
     PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
-        if (p.group[i] >= 0) continue;
-        p.v[i] += (0.5 * dt * p.invMass[i]) * p.f[i];
-        p.w[i] += (0.5 * dt * p.invInertia[i]) * p.t[i];
-        p.x[i] += dt * p.v[i];
+        xPrev_[i] = p.x[i];
+        if (p.group[i] < 0) {
+            p.v[i] += (0.5 * dt * p.invMass[i]) * p.f[i];
+            p.w[i] += (0.5 * dt * p.invInertia[i]) * p.t[i];
+            p.x[i] += dt * p.v[i];
+        }
+        p.f[i] = p.mass[i] * g + p.fext[i];
+        p.t[i] = p.text[i];
     }
     applyKinematics(dt);
     time_ += dt;
     ++steps_;
-    if (neighbors_.needsRebuild(p)) neighbors_.build(p);
+    if (needsRebuild()) rebuildNeighbours();
     computeForces();
     PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
@@ -160,163 +228,192 @@ void DemWorld::step() {
     measureReactions();
 }
 
-ContactKinematics DemWorld::pairKinematics(int i, int j, double overlap, const Vec3& n, const Vec3& c) const {
+void DemWorld::resetForces() {
+    Particles& p = particles_;
+    for (int i = 0; i < p.size(); ++i) {
+        p.f[i] = p.mass[i] * settings_.gravity + p.fext[i];
+        p.t[i] = p.text[i];
+    }
+}
+
+bool DemWorld::bondNeedsReducedMass() const {
+    // Only bond damping reads the reduced mass and inertia (two divisions per bond and step otherwise).
+    const auto* pb = dynamic_cast<const ParallelBondLaw*>(bondLaw_.get());
+    return !pb || pb->dampingRatio() > 0.0;
+}
+
+void DemWorld::computeForces() {
+    (this->*interact_)();
+    wallForces();
+    finishForces();
+    if (anyBroke_) recordBreaks();
+}
+
+// One contact: adds the force on j and the torques on i and j to fj, ti, tj
+// (the force on i is -fj); false when the spheres do not touch. `known` says that
+// dist and n are already computed (by the pair's bond).
+template <class C, class R>
+inline bool DemWorld::contactPair(const C& contact, const R& rolling, int i, int j, ContactHistory& h, bool known,
+                                  double dist, const Vec3& nKnown, Vec3& fj, Vec3& ti, Vec3& tj) {
     const Particles& p = particles_;
+    const double rs = p.radius[i] + p.radius[j];
+    Vec3 n = nKnown;
+    if (!known) {
+        const Vec3 d = p.x[j] - p.x[i];
+        const double d2 = d.squaredNorm();
+        if (d2 >= rs * rs) {
+            h = ContactHistory{};
+            return false;
+        }
+        dist = std::sqrt(d2);
+        n = d * (1.0 / dist);
+    } else if (dist >= rs) {
+        h = ContactHistory{};
+        return false;
+    }
+    if (p.group[i] >= 0 && p.group[i] == p.group[j]) {  // inside one clamp: no contact
+        h = ContactHistory{};
+        return false;
+    }
+    const double overlap = rs - dist;
+    const Vec3 ci = n * (p.radius[i] - 0.5 * overlap);  // contact point relative to i
+    const Vec3 cj = ci - dist * n;                       // ... and to j
     ContactKinematics k;
     k.overlap = overlap;
     k.normal = n;
-    k.relVelocity = (p.v[j] + p.w[j].cross(c - p.x[j])) - (p.v[i] + p.w[i].cross(c - p.x[i]));
+    k.relVelocity = (p.v[j] + p.w[j].cross(cj)) - (p.v[i] + p.w[i].cross(ci));
     k.relOmega = p.w[j] - p.w[i];
-    k.radius = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    k.radius = p.radius[i] * p.radius[j] / rs;
     const double im = p.invMass[i] + p.invMass[j];
     k.mass = im > 0.0 ? 1.0 / im : 0.0;
-    const double ii = p.invInertia[i] + p.invInertia[j];
-    k.inertia = ii > 0.0 ? 1.0 / ii : 0.0;
+    if constexpr (!std::is_same_v<R, NoRolling>) {  // only rolling laws read the effective inertia
+        const double ii = p.invInertia[i] + p.invInertia[j];
+        k.inertia = ii > 0.0 ? 1.0 / ii : 0.0;
+    }
     k.dt = incrementDt_;
-    return k;
+    const PairCoefficients& coef = materials_.pair(p.material[i], p.material[j]);
+    ContactResponse r;
+    if constexpr (std::is_same_v<C, HertzMindlinLaw>) HertzMindlinLaw::apply(coef, k, h, r);
+    else contact.evaluate(coef, k, h, r);
+    fj += r.force;
+    ti -= ci.cross(r.force);
+    tj += cj.cross(r.force);
+    if constexpr (!std::is_same_v<R, NoRolling>) {
+        const double kn = rolling.needsNormalStiffness() ? contact.normalStiffness(coef, overlap, k.radius) : 0.0;
+        const Vec3 roll = rolling.torque(coef, k, r.normalForce, kn, h);
+        ti -= roll;
+        tj += roll;
+    }
+    return true;
 }
 
-void DemWorld::computeContacts() {
-    const int np = neighbors_.pairCount();
-    pairF_.resize(np);
-    pairTi_.resize(np);
-    pairTj_.resize(np);
-    const auto& first = neighbors_.firstOf();
+template <class C, class R, class B>
+void DemWorld::interactions() {
+    const C& contact = static_cast<const C&>(*contact_);
+    const R& rolling = static_cast<const R&>(*rolling_);
+    const B& bondLaw = static_cast<const B&>(*bondLaw_);
+    Particles& p = particles_;
+    const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
     auto& hist = neighbors_.history();
-    const Particles& p = particles_;
-    const bool parallelWorth = np >= kParallelMin;
-    PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
-    for (int k = 0; k < np; ++k) {
-        const int i = first[k], j = second[k];
-        const Vec3 d = p.x[j] - p.x[i];
-        const double rs = p.radius[i] + p.radius[j];
-        const double d2 = d.squaredNorm();
-        const bool sameClamp = p.group[i] >= 0 && p.group[i] == p.group[j];
-        if (d2 >= rs * rs || sameClamp) {
-            hist[k] = ContactHistory{};
-            pairF_[k].setZero();
-            pairTi_[k].setZero();
-            pairTj_[k].setZero();
-            continue;
-        }
-        const double dist = std::sqrt(d2);
-        const Vec3 n = d / dist;
-        const double overlap = rs - dist;
-        const Vec3 c = p.x[i] + n * (p.radius[i] - 0.5 * overlap);
-        const ContactKinematics kin = pairKinematics(i, j, overlap, n, c);
-        const PairCoefficients& coef = materials_.pair(p.material[i], p.material[j]);
-        ContactResponse r;
-        contact_->evaluate(coef, kin, hist[k], r);
-        const Vec3 roll = rolling_->torque(coef, kin, r.normalForce,
-                                           contact_->normalStiffness(coef, overlap, kin.radius), hist[k]);
-        pairF_[k] = r.force;
-        pairTj_[k] = (c - p.x[j]).cross(r.force) + roll;
-        pairTi_[k] = (c - p.x[i]).cross(-r.force) - roll;
-    }
-}
+    const bool rollingHistory = !bondRolling_.empty();
 
-void DemWorld::computeBonds() {
-    const int nb = static_cast<int>(bonds_.size());
-    const Particles& p = particles_;
-    int broke = 0;
-    const double t = time_;
-    const bool parallelWorth = nb >= kParallelMin;
-    PETIOLAB_OMP(omp parallel for schedule(static) reduction(+ : broke) num_threads(settings_.threads) if(parallelWorth))
-    for (int k = 0; k < nb; ++k) {
-        Bond& b = bonds_[k];
-        if (b.broken != BondBreakMode::None) {
-            bondF_[k].setZero();
-            bondTi_[k].setZero();
-            bondTj_[k].setZero();
-            continue;
-        }
+    const bool bondDamping = bondNeedsReducedMass();
+    auto doBond = [&](int k) -> bool {
+        Bond& b = bonds_[static_cast<std::size_t>(k)];
         const int i = b.i, j = b.j;
-        BondKinematics kin{p.x[i], p.x[j], p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j],
-                           incrementDt_, 0.0, 0.0};
-        const double im = p.invMass[i] + p.invMass[j];
-        kin.reducedMass = im > 0 ? 1.0 / im : 0.0;
-        const double ii = p.invInertia[i] + p.invInertia[j];
-        kin.reducedInertia = ii > 0 ? 1.0 / ii : 0.0;
+        double mRed = 0.0, iRed = 0.0;
+        if (bondDamping) {
+            const double im = p.invMass[i] + p.invMass[j];
+            const double ii = p.invInertia[i] + p.invInertia[j];
+            mRed = im > 0 ? 1.0 / im : 0.0;
+            iRed = ii > 0 ? 1.0 / ii : 0.0;
+        }
+        const BondKinematics kin{p.x[i], p.x[j], xPrev_[i], xPrev_[j], p.v[i], p.v[j], p.w[i], p.w[j],
+                                 p.radius[i], p.radius[j], incrementDt_, mRed, iRed};
         BondResponse r;
-        bondLaw_->update(b, kin, t, r);
-        bondF_[k] = r.forceOnJ;
-        bondTj_[k] = (r.contactPoint - p.x[j]).cross(r.forceOnJ) + r.coupleOnJ;
-        bondTi_[k] = (r.contactPoint - p.x[i]).cross(-r.forceOnJ) - r.coupleOnJ;
-        bondPoint_[k] = r.contactPoint;
-        if (r.justBroke) {
-            justBroke_[k] = 1;
-            ++broke;
+        const bool wasIntact = b.broken == BondBreakMode::None;
+        if constexpr (std::is_same_v<B, ParallelBondLaw>) bondLaw.apply(b, bondConstants_[b.property], kin, r);
+        else bondLaw.update(b, bondConstants_[b.property], kin, r);
+        Vec3 fj = Vec3::Zero(), ti = Vec3::Zero(), tj = Vec3::Zero();
+        bool any = false;
+        if (wasIntact && !r.justBroke) {
+            // Lever arms: contact point - xi = leverI n, contact point - xj = -leverJ n.
+            const Vec3 nxF = r.normal.cross(r.forceOnJ);
+            fj = r.forceOnJ;
+            ti = -r.leverI * nxF - r.coupleOnJ;
+            tj = -r.leverJ * nxF + r.coupleOnJ;
+            any = true;
         }
-    }
-    if (broke > 0) {
-        for (int k = 0; k < nb; ++k) {
-            if (!justBroke_[k]) continue;
-            justBroke_[k] = 0;
-            const Bond& b = bonds_[k];
-            BondBreakEvent e;
-            e.bond = k;
-            e.i = b.i;
-            e.j = b.j;
-            e.time_s = b.breakTime;
-            e.position = bondPoint_[k];
-            e.mode = b.broken;
-            e.normalStress_Pa = b.normalStress();
-            e.shearStress_Pa = b.shearStress();
-            events_.push_back(e);
+        // The bonded pair's own contact (the study keeps Hertz-Mindlin between bonded spheres).
+        ContactHistory h{b.contactShear, rollingHistory ? bondRolling_[static_cast<std::size_t>(k)] : Vec3::Zero()};
+        any |= contactPair(contact, rolling, i, j, h, true, r.distance, r.normal, fj, ti, tj);
+        b.contactShear = h.shear;
+        if (rollingHistory) bondRolling_[static_cast<std::size_t>(k)] = h.rolling;
+        if (any) {
+            p.f[i] -= fj;
+            p.f[j] += fj;
+            p.t[i] += ti;
+            p.t[j] += tj;
         }
+        if (r.justBroke) b.justBroke = 1;
+        return r.justBroke;
+    };
+    auto doSphere = [&](int i) -> bool {
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+            const int j = second[k];
+            Vec3 fj = Vec3::Zero(), ti = Vec3::Zero(), tj = Vec3::Zero();
+            if (!contactPair(contact, rolling, i, j, hist[k], false, 0.0, Vec3::Zero(), fj, ti, tj)) continue;
+            p.f[i] -= fj;
+            p.f[j] += fj;
+            p.t[i] += ti;
+            p.t[j] += tj;
+        }
+        bool broke = false;
+        for (int s = bondRowStart_[i]; s < bondRowStart_[i + 1]; ++s) {
+            const int k = bondsSorted_ ? s : bondOrder_[static_cast<std::size_t>(s)];
+            if (!bonds_[static_cast<std::size_t>(k)].serial) broke |= doBond(k);
+        }
+        return broke;
+    };
+
+    const auto& start = slabs_.start();
+    const auto& items = slabs_.items();
+    const int slabs = slabs_.slabCount();
+    const bool parallelWorth = settings_.threads > 1 && p.size() >= settings_.parallelThreshold && slabs >= 3;
+    int broke = 0;
+    for (int colour = 0; colour < 3; ++colour) {
+        PETIOLAB_OMP(omp parallel for schedule(dynamic, 1) reduction(| : broke) num_threads(settings_.threads) if(parallelWorth))
+        for (int s = colour; s < slabs; s += 3)
+            for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
     }
+    for (int k : bondTail_) broke |= doBond(k) ? 1 : 0;
+    anyBroke_ = broke != 0;
 }
 
-void DemWorld::gatherForces() {
-    const int n = particles_.size();
-    const int nw = wallCount();
+void DemWorld::wallForces() {
     Particles& p = particles_;
-    const auto& incStart = neighbors_.incidenceStart();
-    const auto& inc = neighbors_.incidence();
-    const double alpha = settings_.localDamping;
-    const bool parallelWorth = n >= kParallelMin;
-    PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
-    for (int i = 0; i < n; ++i) {
-        Vec3 f = p.mass[i] * settings_.gravity + p.fext[i];
-        Vec3 t = p.text[i];
-        for (int s = incStart[i]; s < incStart[i + 1]; ++s) {
-            const int e = inc[s];
-            const int k = e >> 1;
-            if (e & 1) {
-                f += pairF_[k];
-                t += pairTj_[k];
-            } else {
-                f -= pairF_[k];
-                t += pairTi_[k];
-            }
-        }
-        for (int s = bondIncStart_[i]; s < bondIncStart_[i + 1]; ++s) {
-            const int e = bondInc_[s];
-            const int k = e >> 1;
-            if (e & 1) {
-                f += bondF_[k];
-                t += bondTj_[k];
-            } else {
-                f -= bondF_[k];
-                t += bondTi_[k];
-            }
-        }
-        for (int wi = 0; wi < nw; ++wi) {
-            const Wall& w = walls_[wi];
-            const std::size_t slot = static_cast<std::size_t>(wi) * n + i;
+    for (int wi = 0; wi < wallCount(); ++wi) {
+        const Wall& w = walls_[wi];
+        WallContacts& wc = wallContacts_[wi];
+        const int m = static_cast<int>(wc.sphere.size());
+        const bool parallelWorth = m >= settings_.parallelThreshold;
+        // Each sphere is at most once in a wall's list: no race within one wall.
+        PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
+        for (int q = 0; q < m; ++q) {
+            const int i = wc.sphere[q];
             const WallContactGeometry g = wallContact(w, p.x[i], p.radius[i]);
             if (!g.touching) {
-                wallHistory_[slot] = ContactHistory{};
-                wallForce_[slot].setZero();
+                wc.history[q] = ContactHistory{};
+                wc.force[q].setZero();
                 continue;
             }
             // The wall is body i of the pair, the sphere body j (normal from wall to sphere).
-            const Vec3 c = p.x[i] - g.normal * (p.radius[i] - 0.5 * g.overlap);
+            const Vec3 arm = -g.normal * (p.radius[i] - 0.5 * g.overlap);  // contact point - centre
             ContactKinematics kin;
             kin.overlap = g.overlap;
             kin.normal = g.normal;
-            kin.relVelocity = p.v[i] + p.w[i].cross(c - p.x[i]) - w.velocity;
+            kin.relVelocity = p.v[i] + p.w[i].cross(arm) - w.velocity;
             kin.relOmega = p.w[i];
             kin.radius = g.wallCurvatureRadius > 0.0
                              ? p.radius[i] * g.wallCurvatureRadius / (p.radius[i] + g.wallCurvatureRadius)
@@ -326,35 +423,58 @@ void DemWorld::gatherForces() {
             kin.dt = incrementDt_;
             const PairCoefficients& coef = materials_.pair(w.material, p.material[i]);
             ContactResponse r;
-            contact_->evaluate(coef, kin, wallHistory_[slot], r);
-            const Vec3 roll = rolling_->torque(coef, kin, r.normalForce,
-                                               contact_->normalStiffness(coef, g.overlap, kin.radius),
-                                               wallHistory_[slot]);
-            wallForce_[slot] = r.force;
-            f += r.force;
-            t += (c - p.x[i]).cross(r.force) + roll;
+            contact_->evaluate(coef, kin, wc.history[q], r);
+            const double kn = rolling_->needsNormalStiffness() ? contact_->normalStiffness(coef, g.overlap, kin.radius) : 0.0;
+            const Vec3 roll = rolling_->torque(coef, kin, r.normalForce, kn, wc.history[q]);
+            wc.force[q] = r.force;
+            p.f[i] += r.force;
+            p.t[i] += arm.cross(r.force) + roll;
         }
-        if (alpha > 0.0 && p.group[i] < 0) {
-            // Cundall's local non-viscous damping: each component of the unbalanced
-            // force loses alpha |F| against the direction of motion.
-            for (int a = 0; a < 3; ++a) {
-                f[a] -= alpha * std::abs(f[a]) * (p.v[i][a] > 0 ? 1.0 : (p.v[i][a] < 0 ? -1.0 : 0.0));
-                t[a] -= alpha * std::abs(t[a]) * (p.w[i][a] > 0 ? 1.0 : (p.w[i][a] < 0 ? -1.0 : 0.0));
-            }
-        }
-        p.f[i] = f;
-        p.t[i] = t;
     }
 }
 
-void DemWorld::computeForces() {
-    computeContacts();
-    computeBonds();
-    gatherForces();
+void DemWorld::finishForces() {
+    const double alpha = settings_.localDamping;
+    if (!(alpha > 0.0)) return;
+    Particles& p = particles_;
+    const int n = p.size();
+    const bool parallelWorth = n >= settings_.parallelThreshold;
+    PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
+    for (int i = 0; i < n; ++i) {
+        if (p.group[i] >= 0) continue;
+        // Cundall's local non-viscous damping: each component of the unbalanced
+        // force loses alpha |F| against the direction of motion.
+        for (int a = 0; a < 3; ++a) {
+            p.f[i][a] -= alpha * std::abs(p.f[i][a]) * (p.v[i][a] > 0 ? 1.0 : (p.v[i][a] < 0 ? -1.0 : 0.0));
+            p.t[i][a] -= alpha * std::abs(p.t[i][a]) * (p.w[i][a] > 0 ? 1.0 : (p.w[i][a] < 0 ? -1.0 : 0.0));
+        }
+    }
+}
+
+void DemWorld::recordBreaks() {
+    // In bond order, whatever thread broke them.
+    const Particles& p = particles_;
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        Bond& b = bonds_[k];
+        if (!b.justBroke) continue;
+        b.justBroke = 0;
+        const BondConstants& c = bondConstants_[b.property];
+        const Vec3 d = p.x[b.j] - p.x[b.i];
+        BondBreakEvent e;
+        e.bond = static_cast<int>(k);
+        e.i = b.i;
+        e.j = b.j;
+        e.time_s = time_;
+        e.position = p.x[b.i] + d * (p.radius[b.i] / (p.radius[b.i] + p.radius[b.j]));
+        e.mode = b.broken;
+        e.normalStress_Pa = bondNormalStress(b, c);
+        e.shearStress_Pa = bondShearStress(b, c);
+        events_.push_back(e);
+    }
+    anyBroke_ = false;
 }
 
 void DemWorld::measureReactions() {
-    const int n = particles_.size();
     const Particles& p = particles_;
     const double dt = settings_.timeStep_s;
     std::size_t slot = 0;
@@ -374,16 +494,9 @@ void DemWorld::measureReactions() {
         externalWork_ += dW;
         lastPower_[slot++] = power;
     }
-    // Fixed-size chunks summed in order: the same sum on any thread count.
-    constexpr int kChunk = 4096;
     for (int wi = 0; wi < wallCount(); ++wi) {
-        const std::size_t base = static_cast<std::size_t>(wi) * n;
         Vec3 F = Vec3::Zero();
-        for (int start = 0; start < n; start += kChunk) {
-            Vec3 part = Vec3::Zero();
-            for (int i = start; i < std::min(n, start + kChunk); ++i) part += wallForce_[base + i];
-            F += part;
-        }
+        for (const Vec3& f : wallContacts_[wi].force) F += f;  // in sphere order: the same on any thread count
         wallReaction_[wi] = -F;
         const double power = F.dot(walls_[wi].velocity);
         const double dW = steps_ > 0 ? 0.5 * dt * (power + lastPower_[slot]) : 0.0;
@@ -394,19 +507,33 @@ void DemWorld::measureReactions() {
 
 int DemWorld::activeContactCount() const {
     int c = 0;
-    const auto& first = neighbors_.firstOf();
+    const Particles& p = particles_;
+    auto touching = [&](int i, int j) {
+        const double rs = p.radius[i] + p.radius[j];
+        return (p.x[j] - p.x[i]).squaredNorm() < rs * rs;
+    };
+    const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
-    for (int k = 0; k < neighbors_.pairCount(); ++k) {
-        const int i = first[k], j = second[k];
-        const double rs = particles_.radius[i] + particles_.radius[j];
-        if ((particles_.x[j] - particles_.x[i]).squaredNorm() < rs * rs) ++c;
-    }
+    for (int i = 0; i + 1 < static_cast<int>(rowStart.size()); ++i)
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) c += touching(i, second[k]);
+    for (const Bond& b : bonds_) c += touching(b.i, b.j);
     return c;
 }
 
 int DemWorld::intactBondCount() const {
     return static_cast<int>(std::count_if(bonds_.begin(), bonds_.end(),
                                           [](const Bond& b) { return b.broken == BondBreakMode::None; }));
+}
+
+double DemWorld::kineticEnergy() const {
+    const Particles& p = particles_;
+    double translational = 0.0, rotational = 0.0;
+    for (int i = 0; i < p.size(); ++i) {
+        if (p.group[i] >= 0) continue;
+        translational += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+        rotational += 0.5 * p.inertia[i] * p.w[i].squaredNorm();
+    }
+    return translational + rotational;
 }
 
 EnergyReport DemWorld::energies() const {
@@ -418,40 +545,49 @@ EnergyReport DemWorld::energies() const {
         e.rotational += 0.5 * p.inertia[i] * p.w[i].squaredNorm();
         e.gravity -= p.mass[i] * settings_.gravity.dot(p.x[i]);
     }
-    for (const Bond& b : bonds_) e.bondStrain += b.storedEnergy();
-    const auto& first = neighbors_.firstOf();
-    const auto& second = neighbors_.secondOf();
-    const auto& hist = neighbors_.history();
-    for (int k = 0; k < neighbors_.pairCount(); ++k) {
-        const int i = first[k], j = second[k];
+    auto contactEnergy = [&](int i, int j, const ContactHistory& h) {
         const double rs = p.radius[i] + p.radius[j];
         const double overlap = rs - (p.x[j] - p.x[i]).norm();
-        if (overlap <= 0.0) continue;
+        if (overlap <= 0.0 || (p.group[i] >= 0 && p.group[i] == p.group[j])) return 0.0;
         const double R = p.radius[i] * p.radius[j] / rs;
-        e.contactStrain += contact_->storedEnergy(materials_.pair(p.material[i], p.material[j]), overlap, R, hist[k]);
+        return contact_->storedEnergy(materials_.pair(p.material[i], p.material[j]), overlap, R, h);
+    };
+    for (const Bond& b : bonds_) {
+        e.bondStrain += bondStoredEnergy(b, bondConstants_[b.property]);
+        e.contactStrain += contactEnergy(b.i, b.j, ContactHistory{b.contactShear, Vec3::Zero()});
     }
-    for (int wi = 0; wi < wallCount(); ++wi)
-        for (int i = 0; i < p.size(); ++i) {
+    const auto& rowStart = neighbors_.rowStart();
+    const auto& second = neighbors_.secondOf();
+    const auto& hist = neighbors_.history();
+    for (int i = 0; i + 1 < static_cast<int>(rowStart.size()); ++i)
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) e.contactStrain += contactEnergy(i, second[k], hist[k]);
+    for (int wi = 0; wi < wallCount(); ++wi) {
+        const WallContacts& wc = wallContacts_[wi];
+        for (std::size_t q = 0; q < wc.sphere.size(); ++q) {
+            const int i = wc.sphere[q];
             const WallContactGeometry g = wallContact(walls_[wi], p.x[i], p.radius[i]);
             if (!g.touching) continue;
             const double R = g.wallCurvatureRadius > 0 ? p.radius[i] * g.wallCurvatureRadius /
                                                              (p.radius[i] + g.wallCurvatureRadius)
                                                        : p.radius[i];
-            e.contactStrain += contact_->storedEnergy(materials_.pair(walls_[wi].material, p.material[i]), g.overlap,
-                                                      R, wallHistory_[static_cast<std::size_t>(wi) * p.size() + i]);
+            e.contactStrain +=
+                contact_->storedEnergy(materials_.pair(walls_[wi].material, p.material[i]), g.overlap, R, wc.history[q]);
         }
+    }
     e.externalWork = externalWork_;
     return e;
 }
 
 std::size_t DemWorld::memoryBytes() const {
-    const std::size_t n = static_cast<std::size_t>(particles_.size());
-    std::size_t bytes = n * (6 * sizeof(Vec3) + 5 * sizeof(double) + 2 * sizeof(int));
-    bytes += bonds_.capacity() * sizeof(Bond) + bondF_.capacity() * 4 * sizeof(Vec3) +
-             bondInc_.capacity() * sizeof(int) + justBroke_.capacity();
-    const std::size_t pairs = static_cast<std::size_t>(neighbors_.pairCount());
-    bytes += pairs * (sizeof(ContactHistory) + 3 * sizeof(Vec3) + 4 * sizeof(int)) + n * sizeof(Vec3);
-    bytes += wallHistory_.capacity() * sizeof(ContactHistory) + wallForce_.capacity() * sizeof(Vec3);
+    // Capacities, not sizes: what the arrays actually hold.
+    const Particles& p = particles_;
+    auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    std::size_t bytes = vec(p.x) + vec(p.v) + vec(p.w) + vec(p.f) + vec(p.t) + vec(p.x0) + vec(p.fext) + vec(p.text) +
+                        vec(p.radius) + vec(p.mass) + vec(p.invMass) + vec(p.inertia) + vec(p.invInertia) +
+                        vec(p.material) + vec(p.group);
+    bytes += vec(bonds_) + vec(bondConstants_) + vec(bondRowStart_) + vec(bondOrder_) + vec(bondTail_) + vec(bondRolling_);
+    bytes += vec(xPrev_) + neighbors_.memoryBytes() + slabs_.memoryBytes();
+    for (const auto& wc : wallContacts_) bytes += vec(wc.sphere) + vec(wc.history) + vec(wc.force);
     return bytes;
 }
 

@@ -9,10 +9,15 @@
 // tangential springs grow by exactly the drift of the step: an undamped bonded
 // system conserves energy to the accuracy of Verlet.
 //
-// Parallel force loops write per pair / per bond into buffers, then each sphere
-// gathers its own in a fixed order: no data race, and the same result on any
-// thread count. Nothing is allocated in the step loop except when the
-// neighbour list outgrows its capacity.
+// Forces are scattered straight into the spheres' force and torque arrays, in
+// parallel over slabs of three colours (SlabColouring): no data race, and every
+// sphere sums its contributions in one fixed order, so the result is the same on
+// any thread count. Bonded pairs are not in the neighbour list: each bond
+// evaluates its own pair's Hertz-Mindlin contact too. Walls keep a short list of
+// the spheres near them (rebuilt with the neighbour list). The laws are called
+// without virtual calls for the registered hot combinations (Hertz-Mindlin with
+// no / constant-torque rolling and bonding-v2). Nothing is allocated in the step
+// loop except at a neighbour-list rebuild.
 #include <memory>
 #include <vector>
 
@@ -24,6 +29,7 @@
 #include "sim/NeighborList.h"
 #include "sim/Particles.h"
 #include "sim/RollingLaw.h"
+#include "sim/SlabColouring.h"
 #include "sim/Wall.h"
 
 namespace petiolab::sim {
@@ -34,6 +40,9 @@ struct WorldSettings {
     double skinFraction = 0.3;      // Verlet skin as a fraction of the largest radius
     double localDamping = 0.0;      // Cundall non-viscous damping alpha (0 = off, the default)
     int threads = 1;
+    // Below this many items a loop runs on one thread (fork/join and spinning cost
+    // more than they save); the results do not depend on it.
+    int parallelThreshold = 4096;
 };
 
 struct EnergyReport {
@@ -73,11 +82,16 @@ public:
 
     // Adds a bond between i and j with the given properties (radius etc.).
     int addBond(int i, int j, const BondProperties& props);
+    // The distinct bond property sets; Bond::property indexes this table.
+    const std::vector<BondConstants>& bondConstants() const { return bondConstants_; }
+    const BondConstants& bondConstants(const Bond& b) const { return bondConstants_[b.property]; }
 
     void setTimeStep(double dt);
     double timeStep() const { return settings_.timeStep_s; }
     const WorldSettings& settings() const { return settings_; }
     void setThreads(int threads);
+    // Loops with fewer items run on one thread (see WorldSettings); 0 = always parallel.
+    void setParallelThreshold(int items);
 
     // Builds neighbour lists and the first forces; called by step() if needed.
     void initialize();
@@ -87,22 +101,38 @@ public:
     double time() const { return time_; }
     long stepCount() const { return steps_; }
     int neighborRebuilds() const { return neighbors_.rebuilds(); }
-    int contactPairCount() const { return neighbors_.pairCount(); }
-    int activeContactCount() const;
+    int contactPairCount() const { return neighbors_.pairCount(); }  // unbonded pairs in the neighbour list
+    int activeContactCount() const;  // touching pairs, bonded or not
     int intactBondCount() const;
     const std::vector<BondBreakEvent>& breakEvents() const { return events_; }
     EnergyReport energies() const;
+    // The two figures the quasi-static check samples, without the strain sums of energies().
+    double kineticEnergy() const;
+    double externalWork() const { return externalWork_; }
     // Memory held by the solver's arrays (bytes), for the benchmark's per-particle figure.
     std::size_t memoryBytes() const;
 
 private:
+    struct WallContacts {  // spheres near one wall, ascending, with their contact history
+        std::vector<int> sphere;
+        std::vector<ContactHistory> history;
+        std::vector<Vec3> force;  // on the sphere, this step
+    };
+    void rebuildNeighbours();
+    bool needsRebuild() const;
     void computeForces();
-    void computeContacts();
-    void computeBonds();
-    void gatherForces();
+    void resetForces();
+    template <class C, class R, class B>
+    void interactions();
+    void wallForces();
+    void finishForces();
+    void recordBreaks();
     void applyKinematics(double dt);
     void measureReactions();
-    ContactKinematics pairKinematics(int i, int j, double overlap, const Vec3& n, const Vec3& c) const;
+    template <class C, class R>
+    bool contactPair(const C& contact, const R& rolling, int i, int j, ContactHistory& h, bool known, double dist,
+                     const Vec3& n, Vec3& fj, Vec3& ti, Vec3& tj);
+    bool bondNeedsReducedMass() const;
 
     MaterialTable materials_;
     std::unique_ptr<ContactLaw> contact_;
@@ -111,10 +141,13 @@ private:
     WorldSettings settings_;
     Particles particles_;
     std::vector<Bond> bonds_;
+    std::vector<BondConstants> bondConstants_;
     std::vector<Wall> walls_;
     std::vector<KinematicGroup> groups_;
     NeighborList neighbors_;
+    SlabColouring slabs_;
     bool initialized_ = false;
+    void (DemWorld::*interact_)() = nullptr;  // the interactions<...> instance for the laws in use
     // Time step the incremental springs advance by: 0 while initialize() evaluates
     // the first forces, so that evaluation adds no increment.
     double incrementDt_ = 0.0;
@@ -122,15 +155,16 @@ private:
     long steps_ = 0;
     double externalWork_ = 0.0;
     std::vector<double> lastPower_;  // per group then per wall, for the trapezoidal work integral
-
-    // Per-pair and per-bond outputs (force on j, torque on i, torque on j).
-    std::vector<Vec3> pairF_, pairTi_, pairTj_;
-    std::vector<Vec3> bondF_, bondTi_, bondTj_, bondPoint_;
-    std::vector<unsigned char> justBroke_;
-    std::vector<int> bondIncStart_, bondInc_;
-    // Walls: per (wall, particle) contact history and force on the particle.
-    std::vector<ContactHistory> wallHistory_;
-    std::vector<Vec3> wallForce_;
+    std::vector<Vec3> xPrev_;        // positions of the previous step (the bonds' previous axes)
+    // Bonds by their lower sphere: bondRowStart_[i] .. [i+1]-1 index bondOrder_ (or
+    // the bonds themselves when they are stored sorted, the builders' order).
+    std::vector<int> bondRowStart_, bondOrder_;
+    bool bondsSorted_ = true;
+    std::vector<int> bondTail_;     // bonds whose spheres are labelled > 1 slab apart (run serially)
+    std::vector<Vec3> bondRolling_; // rolling springs of bonded contacts, only for a law that keeps one
+    bool anyBroke_ = false;
+    std::vector<WallContacts> wallContacts_;
+    std::vector<Vec3> wallPointAtBuild_;
     std::vector<Vec3> wallReaction_;
     std::vector<BondBreakEvent> events_;
 };

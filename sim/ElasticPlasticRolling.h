@@ -7,12 +7,14 @@
 
 namespace petiolab::sim {
 
-class ElasticPlasticRolling : public RollingLaw {
+class ElasticPlasticRolling final : public RollingLaw {
 public:
     explicit ElasticPlasticRolling(double dampingRatio = 0.3) : dampingRatio_(dampingRatio) {}
     std::string name() const override { return "elastic-plastic"; }
     Vec3 torque(const PairCoefficients& c, const ContactKinematics& k, double normalForce, double normalStiffness,
                 ContactHistory& h) const override;
+    bool needsNormalStiffness() const override { return true; }
+    bool keepsHistory() const override { return true; }
     static double rollingStiffness(const PairCoefficients& c, double radius, double normalStiffness);
 
 private:

@@ -7,7 +7,7 @@
 
 namespace petiolab::sim {
 
-class LinearSpringDashpotLaw : public ContactLaw {
+class LinearSpringDashpotLaw final : public ContactLaw {
 public:
     std::string name() const override { return "linear-spring-dashpot"; }
     void evaluate(const PairCoefficients& c, const ContactKinematics& k, ContactHistory& h,

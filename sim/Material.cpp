@@ -85,6 +85,7 @@ void MaterialTable::refresh(int a, int b) {
                                   (1.0 - mb.poisson * mb.poisson) / mb.youngsModulus_Pa);
     p.effectiveShear_Pa = 1.0 / (2.0 * (2.0 - ma.poisson) * (1.0 + ma.poisson) / ma.youngsModulus_Pa +
                                  2.0 * (2.0 - mb.poisson) * (1.0 + mb.poisson) / mb.youngsModulus_Pa);
+    p.shearToNormalStiffnessRoot = std::sqrt(4.0 * p.effectiveShear_Pa / p.effectiveYoungs_Pa);
     p.restitution = c.restitution;
     p.beta = dampingBeta(c.restitution);
     p.friction = c.friction;

@@ -26,6 +26,7 @@ struct PairCoefficients {
     double effectiveShear_Pa = 0.0;   // G* = 1 / (2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2)
     double restitution = 1.0;
     double beta = 0.0;                // ln e / sqrt(ln^2 e + pi^2), <= 0
+    double shearToNormalStiffnessRoot = 0.0;  // sqrt(S_t / S_n) = sqrt(4 G* / E*) of Hertz-Mindlin
     double friction = 0.0;
     double rollingFriction = 0.0;
     double linearNormalStiffness_N_per_m = 0.0;      // only the linear law uses these

@@ -29,7 +29,7 @@ bool NeighborList::needsRebuild(const Particles& p) const {
     if (static_cast<int>(xAtBuild_.size()) != n) return true;
     const double limit2 = 0.25 * skin_ * skin_;
     int flag = 0;
-    const bool parallelWorth = n >= 4096;  // see DemWorld.cpp
+    const bool parallelWorth = n >= parallelMin_;  // see DemWorld.cpp
 PETIOLAB_OMP(omp parallel for schedule(static) reduction(max : flag) num_threads(threads_) if(parallelWorth))
     for (int i = 0; i < n; ++i)
         if ((p.x[static_cast<std::size_t>(i)] - xAtBuild_[static_cast<std::size_t>(i)]).squaredNorm() > limit2)
@@ -37,7 +37,7 @@ PETIOLAB_OMP(omp parallel for schedule(static) reduction(max : flag) num_threads
     return flag != 0;
 }
 
-void NeighborList::build(const Particles& p) {
+void NeighborList::build(const Particles& p, const PairExclusions& excl) {
     const int n = p.size();
     ++rebuilds_;
     // Keep the old rows for the history transfer.
@@ -48,8 +48,7 @@ void NeighborList::build(const Particles& p) {
 
     rowStart_.assign(static_cast<std::size_t>(n + 1), 0);
     if (n == 0) {
-        second_.clear(); first_.clear(); history_.clear();
-        incStart_.assign(1, 0); inc_.clear(); xAtBuild_.clear();
+        second_.clear(); history_.clear(); xAtBuild_.clear();
         return;
     }
     Vec3 lo = p.x[0], hi = p.x[0];
@@ -77,23 +76,32 @@ void NeighborList::build(const Particles& p) {
     g.nx = d.x(); g.ny = d.y(); g.nz = d.z();
     const int cells = g.nx * g.ny * g.nz;
     cellStart_.assign(static_cast<std::size_t>(cells + 1), 0);
-    cellOf_.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
+    auto cellOf = [&](int i) {
         int ix, iy, iz;
         g.coords(p.x[static_cast<std::size_t>(i)], ix, iy, iz);
-        const int c = g.index(ix, iy, iz);
-        cellOf_[static_cast<std::size_t>(i)] = c;
-        ++cellStart_[static_cast<std::size_t>(c + 1)];
-    }
+        return g.index(ix, iy, iz);
+    };
+    for (int i = 0; i < n; ++i) ++cellStart_[static_cast<std::size_t>(cellOf(i) + 1)];
     for (int c = 0; c < cells; ++c) cellStart_[static_cast<std::size_t>(c + 1)] += cellStart_[static_cast<std::size_t>(c)];
     cellItems_.resize(static_cast<std::size_t>(n));
     {
         std::vector<int>& fill = count_;
         fill.assign(cellStart_.begin(), cellStart_.end() - 1);
-        for (int i = 0; i < n; ++i) cellItems_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[static_cast<std::size_t>(i)])]++)] = i;
+        for (int i = 0; i < n; ++i) cellItems_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf(i))]++)] = i;
     }
 
-    // Visits every j > i within cutoff, in no particular order.
+    const bool haveExcl = excl.rowStart && static_cast<int>(excl.rowStart->size()) == n + 1;
+    auto excluded = [&](int i, int j) {
+        if (!haveExcl) return false;
+        // Runs are short (a dozen bonds per sphere) and sorted: a linear scan is fastest.
+        for (int s = (*excl.rowStart)[static_cast<std::size_t>(i)]; s < (*excl.rowStart)[static_cast<std::size_t>(i + 1)]; ++s) {
+            const int e = excl.partner(s);
+            if (e == j) return true;
+            if (e > j) return false;
+        }
+        return false;
+    };
+    // Visits every j > i within cutoff and not excluded, in no particular order.
     auto forNeighbours = [&](int i, auto&& visit) {
         const Vec3& xi = p.x[static_cast<std::size_t>(i)];
         const double ri = p.radius[static_cast<std::size_t>(i)];
@@ -107,13 +115,13 @@ void NeighborList::build(const Particles& p) {
                         const int j = cellItems_[static_cast<std::size_t>(s)];
                         if (j <= i) continue;
                         const double cut = ri + p.radius[static_cast<std::size_t>(j)] + skin_;
-                        if ((p.x[static_cast<std::size_t>(j)] - xi).squaredNorm() < cut * cut) visit(j);
+                        if ((p.x[static_cast<std::size_t>(j)] - xi).squaredNorm() < cut * cut && !excluded(i, j)) visit(j);
                     }
                 }
     };
 
     count_.assign(static_cast<std::size_t>(n), 0);
-    const bool parallelWorth = n >= 4096;  // see DemWorld.cpp
+    const bool parallelWorth = n >= parallelMin_;  // see DemWorld.cpp
 PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
         int c = 0;
@@ -123,14 +131,12 @@ PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(pa
     for (int i = 0; i < n; ++i) rowStart_[static_cast<std::size_t>(i + 1)] = rowStart_[static_cast<std::size_t>(i)] + count_[static_cast<std::size_t>(i)];
     const int pairs = rowStart_[static_cast<std::size_t>(n)];
     second_.resize(static_cast<std::size_t>(pairs));
-    first_.resize(static_cast<std::size_t>(pairs));
     history_.assign(static_cast<std::size_t>(pairs), ContactHistory{});
 PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
         int k = rowStart_[static_cast<std::size_t>(i)];
         const int begin = k;
         forNeighbours(i, [&](int j) {
-            first_[static_cast<std::size_t>(k)] = i;
             second_[static_cast<std::size_t>(k++)] = j;
         });
         std::sort(second_.begin() + begin, second_.begin() + k);
@@ -147,20 +153,14 @@ PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(pa
         }
     }
 
-    // Incidence: for each particle, its pairs in ascending pair order.
-    incStart_.assign(static_cast<std::size_t>(n + 1), 0);
-    for (int k = 0; k < pairs; ++k) {
-        ++incStart_[static_cast<std::size_t>(first_[static_cast<std::size_t>(k)] + 1)];
-        ++incStart_[static_cast<std::size_t>(second_[static_cast<std::size_t>(k)] + 1)];
-    }
-    for (int i = 0; i < n; ++i) incStart_[static_cast<std::size_t>(i + 1)] += incStart_[static_cast<std::size_t>(i)];
-    inc_.resize(static_cast<std::size_t>(2 * pairs));
-    count_.assign(incStart_.begin(), incStart_.end() - 1);
-    for (int k = 0; k < pairs; ++k) {
-        inc_[static_cast<std::size_t>(count_[static_cast<std::size_t>(first_[static_cast<std::size_t>(k)])]++)] = 2 * k;
-        inc_[static_cast<std::size_t>(count_[static_cast<std::size_t>(second_[static_cast<std::size_t>(k)])]++)] = 2 * k + 1;
-    }
     xAtBuild_ = p.x;
+}
+
+std::size_t NeighborList::memoryBytes() const {
+    const auto ints = [](const std::vector<int>& v) { return v.capacity() * sizeof(int); };
+    return ints(rowStart_) + ints(second_) + history_.capacity() * sizeof(ContactHistory) +
+           xAtBuild_.capacity() * sizeof(Vec3) + ints(cellStart_) + ints(cellItems_) + ints(count_) +
+           ints(oldRowStart_) + ints(oldSecond_) + oldHistory_.capacity() * sizeof(ContactHistory);
 }
 
 }  // namespace petiolab::sim

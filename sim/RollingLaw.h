@@ -15,13 +15,17 @@ public:
     virtual Vec3 torque(const PairCoefficients& c, const ContactKinematics& k, double normalForce,
                         double normalStiffness, ContactHistory& h) const = 0;
     virtual double storedEnergy(const ContactHistory& /*h*/, double /*kr*/) const { return 0.0; }
+    // Whether torque() reads the normal stiffness / keeps a spring in ContactHistory::rolling
+    // (the world skips computing or storing what a law does not use).
+    virtual bool needsNormalStiffness() const { return false; }
+    virtual bool keepsHistory() const { return false; }
 };
 
 inline Vec3 rollingSpin(const ContactKinematics& k) {
     return k.relOmega - k.relOmega.dot(k.normal) * k.normal;
 }
 
-class NoRolling : public RollingLaw {
+class NoRolling final : public RollingLaw {
 public:
     std::string name() const override { return "none"; }
     Vec3 torque(const PairCoefficients&, const ContactKinematics&, double, double, ContactHistory&) const override {

@@ -32,16 +32,25 @@ SpecimenInfo buildSpecimen(DemWorld& world, const Packing& packing, const Sectio
     NeighborList nl;
     nl.setSkin(2.0 * packing.bondTolerance * only.maxRadius() + 1e-12);
     nl.build(only);
+    // Count first: the bond array is the largest of the solver, so reserve it exactly.
+    std::size_t touching = 0;
+    for (int i = 0; i < only.size(); ++i)
+        for (int k = nl.rowStart()[i]; k < nl.rowStart()[i + 1]; ++k) {
+            const int j = nl.secondOf()[k];
+            touching += (only.x[j] - only.x[i]).norm() <= (only.radius[i] + only.radius[j]) * (1.0 + packing.bondTolerance);
+        }
+    world.bonds().reserve(world.bonds().size() + touching);
     int created = 0;
-    for (int k = 0; k < nl.pairCount(); ++k) {
-        const int i = nl.firstOf()[k], j = nl.secondOf()[k];
-        const double rs = only.radius[i] + only.radius[j];
-        const Vec3 d = only.x[j] - only.x[i];
-        if (d.norm() > rs * (1.0 + packing.bondTolerance)) continue;
-        const Vec3 c = only.x[i] + d * (only.radius[i] / rs);
-        world.addBond(first + i, first + j, bonds(c, only.radius[i], only.radius[j]));
-        ++created;
-    }
+    for (int i = 0; i < only.size(); ++i)
+        for (int k = nl.rowStart()[i]; k < nl.rowStart()[i + 1]; ++k) {
+            const int j = nl.secondOf()[k];
+            const double rs = only.radius[i] + only.radius[j];
+            const Vec3 d = only.x[j] - only.x[i];
+            if (d.norm() > rs * (1.0 + packing.bondTolerance)) continue;
+            const Vec3 c = only.x[i] + d * (only.radius[i] / rs);
+            world.addBond(first + i, first + j, bonds(c, only.radius[i], only.radius[j]));
+            ++created;
+        }
     SpecimenInfo info;
     info.particles = static_cast<int>(packing.centres.size());
     info.bonds = created;

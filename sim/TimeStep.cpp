@@ -11,17 +11,19 @@ double rayleighTimeStep(double radius, double density, double shearModulus, doub
     return std::numbers::pi * radius * std::sqrt(density / shearModulus) / (0.1631 * poisson + 0.8766);
 }
 
-double bondCriticalTimeStep(const Particles& p, const std::vector<Bond>& bonds) {
+double bondCriticalTimeStep(const DemWorld& world) {
+    const Particles& p = world.particles();
     const int n = p.size();
     std::vector<double> kTrans(static_cast<std::size_t>(n), 0.0), kRot(static_cast<std::size_t>(n), 0.0);
-    for (const Bond& b : bonds) {
+    for (const Bond& b : world.bonds()) {
         if (b.broken != BondBreakMode::None) continue;
-        const double kt = std::max(b.normalStiffness(), b.shearStiffness());
-        const double kr = std::max(b.twistStiffness(), b.bendStiffness());
+        const BondConstants& c = world.bondConstants(b);
+        const double kt = std::max(c.kn, c.kt);
+        const double kr = std::max(c.ktw, c.kb);
         for (int s : {b.i, b.j}) {
             const double r = p.radius[static_cast<std::size_t>(s)];
             kTrans[static_cast<std::size_t>(s)] += kt;
-            kRot[static_cast<std::size_t>(s)] += b.shearStiffness() * r * r + kr;
+            kRot[static_cast<std::size_t>(s)] += c.kt * r * r + kr;
         }
     }
     double omega2 = 0.0;

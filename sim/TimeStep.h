@@ -5,15 +5,13 @@
 // the central-difference stability limit 2/omega_max of the bonded lattice,
 // with omega_max^2 bounded (Gershgorin) by 2 sum(k)/m for translation and
 // 2 sum(k_t r^2 + k_rot)/I for rotation over the bonds of each sphere.
-#include "sim/Bond.h"
-#include "sim/Particles.h"
-
-#include <vector>
+#include "sim/DemWorld.h"
 
 namespace petiolab::sim {
 
 double rayleighTimeStep(double radius, double density, double shearModulus, double poisson);
 
-double bondCriticalTimeStep(const Particles& particles, const std::vector<Bond>& bonds);
+// Over the intact bonds of the world.
+double bondCriticalTimeStep(const DemWorld& world);
 
 }  // namespace petiolab::sim

@@ -161,13 +161,12 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     auto sample = [&]() {
         double partner = 0;
         const double y = measure(partner);
-        const EnergyReport e = world_.energies();
         c.x.push_back(xNow());
         c.y.push_back(y);
         r.partner.push_back(partner);
         r.time_s.push_back(world_.time());
-        r.kineticEnergy_J.push_back(e.kinetic());
-        r.externalWork_J.push_back(e.externalWork);
+        r.kineticEnergy_J.push_back(world_.kineticEnergy());
+        r.externalWork_J.push_back(world_.externalWork());
         if (onSample) onSample(world_, c);
     };
     world_.initialize();

@@ -38,7 +38,7 @@ std::unique_ptr<DemWorld> chain(int n, double localDamping) {
                                         makeBondLaw("bonding-v2"), s);
     for (int k = 0; k < n; ++k) w->particles().add({k * kSpacing, 0, 0}, kR, kRho, 0);
     for (int k = 0; k + 1 < n; ++k) w->addBond(k, k + 1, BondProperties{kRB, kSn, kSt, 1e30, 1e30});
-    w->setTimeStep(0.5 * bondCriticalTimeStep(w->particles(), w->bonds()));
+    w->setTimeStep(0.5 * bondCriticalTimeStep(*w));
     return w;
 }
 
@@ -121,7 +121,7 @@ TEST(BondedCluster, UndampedEnergyDriftBelowOnePermilleOver1e5Steps) {
     }
     // A tenth of the stability limit: Verlet's bounded energy fluctuation is then
     // 3e-4 of the total (at 0.2 it is 3e-3, and it falls as dt^2: measured).
-    w->setTimeStep(0.1 * bondCriticalTimeStep(p, w->bonds()));
+    w->setTimeStep(0.1 * bondCriticalTimeStep(*w));
     w->initialize();
     const double e0 = w->energies().mechanical();
     double worst = 0.0;
