@@ -7,14 +7,23 @@ SimulationResult DemSimulator::run(const SimulationRequest& request, Feedback& f
     s.preset = request.preset.empty() ? s.preset : request.preset;
     s.seed = request.seed;
     s.threads = request.threads;
-    last_ = runDemTest(request.parameters, request.specimen, request.protocol, s, feedback);
+    DemRunReport report = runDemTest(request.parameters, request.specimen, request.protocol, s, feedback);
     SimulationResult out;
-    out.curve = last_.test.curve;
-    out.features = last_.test.features;
-    out.diagnostics = last_.diagnostics;
-    out.warnings = last_.test.warnings;
+    out.curve = report.test.curve;
+    out.features = report.test.features;
+    out.diagnostics = report.diagnostics;
+    out.warnings = report.test.warnings;
     for (auto& w : out.warnings) feedback.warning(w);
+    {
+        const std::lock_guard<std::mutex> lock(lastMutex_);
+        last_ = std::move(report);
+    }
     return out;
+}
+
+DemRunReport DemSimulator::lastReport() const {
+    const std::lock_guard<std::mutex> lock(lastMutex_);
+    return last_;
 }
 
 }  // namespace petiolab::sim

@@ -1,6 +1,15 @@
 #pragma once
 // The embedded DEM solver behind core's Simulator interface: the calibration in
-// fitting/ calls run() dozens of times with the "coarse" preset.
+// fitting/ calls run() dozens of times with the "coarse" preset, from the worker
+// threads of its pool, and the GUI from its job thread.
+//
+// One instance may be shared between threads: run() builds everything it uses
+// locally (the world, the test, the report) and reads only the defaults given at
+// construction; the last report is kept behind a mutex and handed out as a copy.
+// The defaults' onSample hook, if set, is called on each running thread, so a
+// hook shared by concurrent runs must itself be thread-safe.
+#include <mutex>
+
 #include "core/Simulator.h"
 #include "sim/DemRun.h"
 
@@ -12,11 +21,13 @@ public:
     // Defaults for what SimulationRequest does not carry (output folder, VTK, overrides).
     explicit DemSimulator(DemRunSettings defaults) : defaults_(std::move(defaults)) {}
     SimulationResult run(const SimulationRequest& request, Feedback& feedback) override;
-    std::string version() const override { return "petiolab-dem 1.0 (hertz-mindlin + bonding-v2)"; }
-    const DemRunReport& lastReport() const { return last_; }
+    std::string version() const override { return "petiolab-dem 1.1 (hertz-mindlin + bonding-v2)"; }
+    // The report of the run that finished last (on any thread); a copy.
+    DemRunReport lastReport() const;
 
 private:
-    DemRunSettings defaults_;
+    const DemRunSettings defaults_;
+    mutable std::mutex lastMutex_;
     DemRunReport last_;
 };
 
