@@ -87,7 +87,8 @@ TEST(VirtualTests, BendingStiffnessScalesWithOneOverSpanCubed) {
     std::printf("I_lat/r^4 at r = 2.5 and 3.5 mm: %.3g, %.3g per m^2 (disc of chains: pi/(4 d^2) = %.3g); k %.4g %.4g %.4g N/m\n",
                 Ia / std::pow(2.5e-3, 4), Ib / std::pow(3.5e-3, 4), M_PI / 4 / 1e-6, ka, stiffness(b), stiffness(c));
     EXPECT_NEAR(stiffness(c) / ka / std::pow(20.0 / 30.0, 3), 1.0, 0.1);
-    // The radius law is NOT asserted: at S / r = 5.7 to 8 this simple-cubic bar is a
+    // The radius law is asserted on slender clamped bars in bending_radius_test.cpp; here,
+    // at S / r = 5.7 to 8 in three-point bending, this simple-cubic bar is a
     // Timoshenko beam (the lattice has no diagonal bonds, so its shear stiffness is
     // low) and the Hertz seating at the supports adds compliance; measured
     // k(3.5) / k(2.5) = 2.2 against 3.8 for r^4 (see the sim/ report). Printed only.
