@@ -25,7 +25,8 @@ struct CalibrateOptions {
     int replicates = 1;
     int jobs = 0;
     std::uint64_t seed = 1;
-    double radius_mm = 3.5;
+    double radius_mm = 0.0;  // 0 = equal-area circle of the study's section records
+    bool noStrengths = false;
     bool crossValidate = false;
     bool json = false;
 };
@@ -39,18 +40,20 @@ std::vector<std::string> splitList(const std::string& text) {
     return out;
 }
 
-// A bare kind in --holdout means that kind's default feature.
-std::string holdoutSpec(const std::string& item) {
-    if (item.find('.') != std::string::npos) return item;
-    if (item == "torsion") return "torsion.peak_torque_Nmm";
-    return item + ".peak_force_N";
+// A bare kind in --holdout means the features the study validated on: the
+// peak, and the stiffness (tension) or the torsional modulus (torsion).
+std::vector<std::string> holdoutSpecs(const std::string& item) {
+    if (item.find('.') != std::string::npos) return {item};
+    if (item == "torsion") return {"torsion.peak_torque_Nmm", "torsion.G_MPa"};
+    return {item + ".peak_force_N", item + ".stiffness_N_per_mm"};
 }
 
 void run(const CalibrateOptions& o, CliContext& ctx) {
     CalibrationWorkflowOptions w;
     w.targets = splitList(o.targets);
     w.holdout.clear();
-    for (const auto& h : splitList(o.holdout)) w.holdout.push_back(holdoutSpec(h));
+    for (const auto& h : splitList(o.holdout))
+        for (const auto& spec : holdoutSpecs(h)) w.holdout.push_back(spec);
     if (!o.ranges.empty()) {
         w.factors = fitting::parseFactorList(o.ranges);
     }
@@ -73,8 +76,10 @@ void run(const CalibrateOptions& o, CliContext& ctx) {
     w.replicates = o.replicates;
     w.jobs = o.jobs;
     w.seed = o.seed;
+    if (o.radius_mm < 0) throw Error("--radius-mm must be positive (or 0 for the study's equal-area circle)");
     w.radius_m = o.radius_mm * 1e-3;
-    w.radiusKind = "as given (" + std::to_string(o.radius_mm) + " mm)";
+    w.radiusKind = "as given (--radius-mm)";
+    w.fitStrengths = !o.noStrengths;
     w.crossValidate = o.crossValidate;
 
     const Study study = loadStudy(o.study, true);
@@ -105,7 +110,11 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--replicates", o->replicates, "Packing seeds per design point (pure error)");
     cmd->add_option("--jobs", o->jobs, "Concurrent runs (default: cores)");
     cmd->add_option("--seed", o->seed, "Base seed");
-    cmd->add_option("--radius-mm", o->radius_mm, "Radius of the circular model section (mm)");
+    cmd->add_option("--radius-mm", o->radius_mm,
+                    "Radius of the circular model section (mm); default: the equal-area circle of the study's "
+                    "section records");
+    cmd->add_flag("--no-strengths", o->noStrengths,
+                  "Do not fit the bond strengths when the stiffness optimum breaks no bond");
     cmd->add_flag("--cross-validate", o->crossValidate, "Also calibrate on all tests but one, for each");
     cmd->add_flag("--json", o->json, "Machine-readable result on stdout");
     cmd->callback([o, &ctx] { run(*o, ctx); });

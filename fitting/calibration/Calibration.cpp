@@ -18,7 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-enum StageId { Screening = 1, Steepest = 2, Ccd = 3, Confirmation = 4 };
+enum StageId { Screening = 1, Steepest = 2, Ccd = 3, Confirmation = 4, Strength = 7, StrengthConfirmation = 8 };  // 5, 6: validation
 
 // The distinct virtual tests among the targets, in first-seen order; one run
 // of a test serves every target feature of that test.
@@ -120,6 +120,103 @@ std::map<std::string, double> midValues(const std::vector<CalibrationFactor>& fa
     std::map<std::string, double> m;
     for (const auto& f : factors) m[f.name] = f.mid();
     return m;
+}
+
+struct RsmOutcome {
+    CalibrationStage stage;
+    std::vector<FactorCoding> coding;
+    OptimiserResult solutions;
+    ParameterSet optimum;
+};
+
+// A rotatable central composite design over `factors` (every other parameter
+// from `fixed`), a quadratic surface per target with its ANOVA, and the
+// optimum toward the target(s) inside the design's sphere: the target value
+// itself for one target, the Derringer-Suich desirability of all of them for
+// several.
+RsmOutcome rsmStage(RunPool& pool, const ParameterSet& fixed, const std::vector<FactorCoding>& factors,
+                    const std::vector<CalibrationTarget>& targets, const CalibrationParams& params, int stageId,
+                    const std::string& label, Feedback& feedback) {
+    RsmOutcome out;
+    const int reps = std::max(1, params.replicates);
+    CentralCompositeParams cp;
+    cp.factors = static_cast<int>(factors.size());
+    cp.centerPoints = params.ccdCenterPoints;
+    const double alpha = ccdAlpha(cp);
+    std::vector<std::string> names;
+    std::vector<double> low, high;
+    for (const auto& f : factors) {
+        names.push_back(f.name);
+        low.push_back(f.low);
+        high.push_back(f.high);
+    }
+    out.coding = factors;
+    Design ccd = centralComposite(cp);
+    ccd.setFactors(names, low, high);
+    {
+        std::vector<std::map<std::string, double>> pts;
+        std::vector<std::vector<double>> coded;
+        const Eigen::MatrixXd act = ccd.actual();
+        for (int i = 0; i < ccd.runs(); ++i) {
+            std::map<std::string, double> p;
+            std::vector<double> c;
+            for (int j = 0; j < ccd.factorCount(); ++j) {
+                p[factors[j].name] = act(i, j);
+                c.push_back(ccd.coded(i, j));
+            }
+            pts.push_back(p);
+            coded.push_back(c);
+        }
+        feedback.message(label + ": " + std::to_string(ccd.runs()) + " runs x " + std::to_string(reps) +
+                         " replicate(s)");
+        out.stage = evaluate(pool, fixed, targets, params.preset, reps, params.seed, stageId, pts, coded, feedback);
+    }
+    out.stage.codedFactors = names;
+    out.stage.analysis["design"] = ccd;
+    const Eigen::MatrixXd Xc = codedMatrix(out.stage);
+    std::vector<RegressionFit> quadratic;
+    for (const auto& t : targets) {
+        quadratic.push_back(RegressionFit::fit(ModelSpec::quadratic(names), Xc, responseOf(out.stage, t.id())));
+        out.stage.analysis["targets"][t.id()] = fitJson(quadratic.back());
+    }
+
+    OptimiserParams op;
+    op.goal = OptimiseGoal::Target;
+    op.region = RegionShape::Sphere;
+    op.radius = alpha;
+    op.coding = out.coding;
+    op.seed = params.seed;
+    NullFeedback quiet;
+    if (targets.size() == 1) {
+        op.target = targets.front().measured;
+        out.solutions = ResponseOptimiser::optimise(quadratic.front(), op, quiet);
+    } else {
+        std::vector<const RegressionFit*> fits;
+        std::vector<DesirabilitySpec> specs;
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            const auto& t = targets[i];
+            const Eigen::VectorXd& y = quadratic[i].response();
+            const double range = std::max(y.maxCoeff() - y.minCoeff(), 1e-12 * std::abs(t.measured));
+            DesirabilitySpec d;
+            d.goal = DesirabilityGoal::Target;
+            // Limits wide enough that d > 0 over the whole region: the
+            // optimiser needs a slope to climb even far from the target.
+            d.low = std::min(t.measured, y.minCoeff()) - range;
+            d.high = std::max(t.measured, y.maxCoeff()) + range;
+            d.target = t.measured;
+            d.importance = t.weight;
+            fits.push_back(&quadratic[i]);
+            specs.push_back(d);
+        }
+        out.solutions = ResponseOptimiser::optimiseDesirability(fits, specs, op, quiet);
+    }
+    if (out.solutions.solutions.empty()) throw Error("calibration: the optimiser found no solution (" + label + ")");
+    out.optimum = fixed;
+    out.optimum.name = "calibrated";
+    const auto& top = out.solutions.solutions.front();
+    for (std::size_t j = 0; j < factors.size(); ++j)
+        out.optimum.values[factors[j].name] = top.actual[j];
+    return out;
 }
 
 }  // namespace
@@ -306,115 +403,121 @@ CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feed
         out.warnings.push_back("the error still fell at the last step of the steepest path; the optimum may lie beyond");
     feedback.throwIfCancelled();
 
-    // 3. Rotatable CCD around the best step.
-    CentralCompositeParams cp;
-    cp.factors = static_cast<int>(chosen.size());
-    cp.centerPoints = params.ccdCenterPoints;
-    const double alpha = ccdAlpha(cp);
-    std::vector<std::string> ccdNames;
-    std::vector<double> ccdLow, ccdHigh;
-    for (int j : chosen) {
-        const FactorCoding screen{names[j], lows[j], highs[j]};
-        const double centre = screen.toActual(pathCoded[best][j]);
-        double half = params.ccdHalfRange * screen.halfRange();
-        if (lows[j] > 0.0 && centre - alpha * half <= 0.0) half = 0.9 * centre / alpha;
-        ccdNames.push_back(names[j]);
-        ccdLow.push_back(centre - half);
-        ccdHigh.push_back(centre + half);
-        out.ccdCoding.push_back({names[j], centre - half, centre + half});
-    }
-    Design ccd = centralComposite(cp);
-    ccd.setFactors(ccdNames, ccdLow, ccdHigh);
+    // 3. Rotatable CCD around the best step, 4. quadratic surfaces and the
+    // optimum toward the target(s).
     {
-        std::vector<std::map<std::string, double>> pts;
-        std::vector<std::vector<double>> coded;
-        const Eigen::MatrixXd act = ccd.actual();
-        for (int i = 0; i < ccd.runs(); ++i) {
-            std::map<std::string, double> p = midValues(params.factors);
-            std::vector<double> c;
-            for (int j = 0; j < ccd.factorCount(); ++j) {
-                p[ccdNames[j]] = act(i, j);
-                c.push_back(ccd.coded(i, j));
-            }
-            pts.push_back(p);
-            coded.push_back(c);
+        CentralCompositeParams cp;
+        cp.factors = static_cast<int>(chosen.size());
+        const double alpha = ccdAlpha(cp);
+        std::vector<FactorCoding> rsm;
+        for (int j : chosen) {
+            const FactorCoding screen{names[j], lows[j], highs[j]};
+            const double centre = screen.toActual(pathCoded[best][j]);
+            double half = params.ccdHalfRange * screen.halfRange();
+            if (lows[j] > 0.0 && centre - alpha * half <= 0.0) half = 0.9 * centre / alpha;
+            rsm.push_back({names[j], centre - half, centre + half});
         }
+        ParameterSet fixed = params.base;
+        for (const auto& [name, v] : midValues(params.factors)) fixed.values[name] = v;
         SubFeedback fb(feedback, 0.5, 0.85);
-        feedback.message("central composite design: " + std::to_string(ccd.runs()) + " runs x " +
-                         std::to_string(reps) + " replicate(s)");
-        out.ccd = evaluate(pool, params.base, params.targets, params.preset, reps, params.seed, Ccd, pts, coded, fb);
+        RsmOutcome o = rsmStage(pool, fixed, rsm, params.targets, params, Ccd, "central composite design", fb);
+        out.ccd = std::move(o.stage);
+        out.ccdCoding = std::move(o.coding);
+        out.solutions = std::move(o.solutions);
+        out.optimum = std::move(o.optimum);
     }
     out.ccd.name = "ccd";
-    out.ccd.codedFactors = ccdNames;
-    out.ccd.analysis["design"] = ccd;
-    const Eigen::MatrixXd Xc = codedMatrix(out.ccd);
-    std::vector<RegressionFit> quadratic;
-    for (const auto& t : params.targets) {
-        quadratic.push_back(RegressionFit::fit(ModelSpec::quadratic(ccdNames), Xc, responseOf(out.ccd, t.id())));
-        out.ccd.analysis["targets"][t.id()] = fitJson(quadratic.back());
-    }
-
-    // 4. Optimum toward the target(s), inside the rotatable design's sphere.
-    OptimiserParams op;
-    op.goal = OptimiseGoal::Target;
-    op.region = RegionShape::Sphere;
-    op.radius = alpha;
-    op.coding = out.ccdCoding;
-    op.seed = params.seed;
-    NullFeedback quiet;
-    if (params.targets.size() == 1) {
-        op.target = params.targets.front().measured;
-        out.solutions = ResponseOptimiser::optimise(quadratic.front(), op, quiet);
-    } else {
-        std::vector<const RegressionFit*> fits;
-        std::vector<DesirabilitySpec> specs;
-        for (std::size_t i = 0; i < params.targets.size(); ++i) {
-            const auto& t = params.targets[i];
-            const Eigen::VectorXd& y = quadratic[i].response();
-            const double range = std::max(y.maxCoeff() - y.minCoeff(), 1e-12 * std::abs(t.measured));
-            DesirabilitySpec d;
-            d.goal = DesirabilityGoal::Target;
-            // Limits wide enough that d > 0 over the whole region: the
-            // optimiser needs a slope to climb even far from the target.
-            d.low = std::min(t.measured, y.minCoeff()) - range;
-            d.high = std::max(t.measured, y.maxCoeff()) + range;
-            d.target = t.measured;
-            d.importance = t.weight;
-            fits.push_back(&quadratic[i]);
-            specs.push_back(d);
-        }
-        out.solutions = ResponseOptimiser::optimiseDesirability(fits, specs, op, quiet);
-    }
-    if (out.solutions.solutions.empty()) throw Error("calibration: the optimiser found no solution");
-    out.optimum = params.base;
-    out.optimum.name = "calibrated";
-    for (const auto& f : params.factors) out.optimum.values[f.name] = f.mid();
-    const auto& top = out.solutions.solutions.front();
-    for (std::size_t j = 0; j < ccdNames.size(); ++j) out.optimum.values[ccdNames[j]] = top.actual[j];
     feedback.throwIfCancelled();
 
     // 5. Confirmation run at the optimum.
+    bool noBondBroke = false;
+    double stressNormal = 0.0, stressShear = 0.0;
+    std::vector<SimulationResult> first;
     {
-        SubFeedback fb(feedback, 0.85, 1.0);
-        std::vector<SimulationResult> first;
+        SubFeedback fb(feedback, 0.85, params.fitStrengths && !params.strengthTargets.empty() ? 0.88 : 1.0);
         out.confirmation =
             runAt(pool, out.optimum, params.targets, params.preset, reps, params.seed, Confirmation, fb, &first);
         for (const auto& r : first) {
             const auto it = r.features.find("broken_bond_fraction");
-            if (it != r.features.end() && it->second == 0.0) {
-                out.warnings.push_back(
-                    "no bond broke in the confirmation run: the bond strengths are not identified by these targets "
-                    "(DESIGN.md); add a post-peak or strength feature, or lower the strength ranges");
-                break;
-            }
+            if (it != r.features.end() && it->second == 0.0) noBondBroke = true;
+            auto diag = [&](const char* key) {
+                const auto d = r.diagnostics.find(key);
+                return d == r.diagnostics.end() ? 0.0 : d->second;
+            };
+            stressNormal = std::max(stressNormal, diag("bond_normal_stress_max_Pa"));
+            stressShear = std::max(stressShear, diag("bond_shear_stress_max_Pa"));
         }
     }
     out.confirmation.name = "confirmation";
-    const auto conf = pointMeans(out.confirmation, 1).front();
+    out.confirmationRuns = first;
+    std::vector<CalibrationTarget> finalTargets = params.targets;
+    const CalibrationStage* finalConfirmation = &out.confirmation;
+
+    // 6. Strengths, when the stiffness optimum breaks no bond.
+    if (noBondBroke && params.fitStrengths && !params.strengthTargets.empty() && stressNormal > 0 && stressShear > 0) {
+        feedback.throwIfCancelled();
+        const std::string sn = "bond_normal_stiffness_N_per_m3";
+        const auto snIt = out.optimum.values.find(sn);
+        std::vector<FactorCoding> rsm;
+        CentralCompositeParams cp;
+        cp.factors = snIt != out.optimum.values.end() && snIt->second > 0 ? 3 : 2;
+        const double alpha = ccdAlpha(cp);
+        // The design's axial points reach alpha x the half-range: code the
+        // requested [low, high] span as the axial span, so every run stays inside it.
+        auto axialCoding = [&](const std::string& key, double lo, double hi) {
+            const double c = 0.5 * (lo + hi), h = 0.5 * (hi - lo) / alpha;
+            return FactorCoding{key, c - h, c + h};
+        };
+        if (cp.factors == 3)
+            rsm.push_back(axialCoding(sn, params.strengthStiffnessLow * snIt->second,
+                                      params.strengthStiffnessHigh * snIt->second));
+        rsm.push_back(axialCoding("bond_normal_strength_Pa", params.strengthLowFraction * stressNormal,
+                                  params.strengthHighFraction * stressNormal));
+        rsm.push_back(axialCoding("bond_shear_strength_Pa", params.strengthLowFraction * stressShear,
+                                  params.strengthHighFraction * stressShear));
+        for (const auto& t : params.strengthTargets) {
+            const bool dup = std::any_of(finalTargets.begin(), finalTargets.end(),
+                                         [&](const CalibrationTarget& u) { return u.id() == t.id(); });
+            if (!dup) finalTargets.push_back(t);
+        }
+        for (auto& t : finalTargets)
+            if (t.request.protocol.endDisplacement > 0) t.request.protocol.endDisplacement *= params.strengthExtentFactor;
+        SubFeedback fb(feedback, 0.88, 0.98);
+        RsmOutcome o = rsmStage(pool, out.optimum, rsm, finalTargets, params, Strength, "strength design", fb);
+        out.strength = std::move(o.stage);
+        out.strength.name = "strength";
+        out.strength.analysis["largest_bond_stress_at_confirmation_Pa"] = {{"normal", stressNormal},
+                                                                            {"shear", stressShear}};
+        out.strengthCoding = std::move(o.coding);
+        out.strengthSolutions = std::move(o.solutions);
+        out.optimum = std::move(o.optimum);
+        out.strengthsFitted = true;
+        feedback.throwIfCancelled();
+        SubFeedback fc(feedback, 0.98, 1.0);
+        first.clear();
+        out.strengthConfirmation =
+            runAt(pool, out.optimum, finalTargets, params.preset, reps, params.seed, StrengthConfirmation, fc, &first);
+        out.strengthConfirmation.name = "strength-confirmation";
+        out.confirmationRuns = first;
+        finalConfirmation = &out.strengthConfirmation;
+        for (const auto& r : first) {
+            const auto it = r.features.find("broken_bond_fraction");
+            if (it != r.features.end() && it->second == 0.0) {
+                out.warnings.push_back("no bond broke even after the strength stage: widen the strength range");
+                break;
+            }
+        }
+    } else if (noBondBroke) {
+        out.warnings.push_back(
+            "no bond broke in the confirmation run: the bond strengths are not identified by these targets "
+            "(DESIGN.md); add a post-peak or strength feature, or lower the strength ranges");
+    }
+    for (std::size_t ti : testRepresentatives(finalTargets)) out.confirmationTests.push_back(finalTargets[ti].test);
+    const auto conf = pointMeans(*finalConfirmation, 1).front();
     out.confirmed = conf;
-    for (const auto& t : params.targets)
+    for (const auto& t : finalTargets)
         out.confirmedErrorPercent[t.id()] = std::abs(t.measured - conf.at(t.id())) / std::abs(t.measured) * 100.0;
-    out.confirmedCombinedErrorPercent = combinedErrorPercent(params.targets, conf);
+    out.confirmedCombinedErrorPercent = combinedErrorPercent(finalTargets, conf);
     feedback.setProgress(1.0);
     return out;
 }
@@ -428,6 +531,12 @@ json CalibrationResult::toJson() const {
     j["ccd_coding"] = ccdCoding;
     j["solutions"] = solutions;
     j["optimum"] = {{"name", optimum.name}, {"values", optimum.values}, {"options", optimum.options}};
+    if (strengthsFitted) {
+        j["strength"] = strength.analysis;
+        j["strength_coding"] = strengthCoding;
+        j["strength_solutions"] = strengthSolutions;
+    }
+    j["strengths_fitted"] = strengthsFitted;
     j["confirmation"] = {{"simulated", confirmed},
                          {"relative_error_percent", confirmedErrorPercent},
                          {"combined_error_percent", confirmedCombinedErrorPercent}};

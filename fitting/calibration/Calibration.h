@@ -38,6 +38,26 @@ struct CalibrationParams {
     int steepestSteps = 6;
     double ccdHalfRange = 0.5;                // CCD factorial half-range, in screening coded units
     int ccdCenterPoints = 6;                  // the study's 6
+    // Strengths (DESIGN.md: the study's never break a bond). When the
+    // confirmation breaks no bond and strengthTargets are given (features of
+    // the target tests that only breakage sets, e.g. bending's
+    // displacement_at_peak_mm), a second rotatable CCD varies the normal
+    // stiffness around its optimum (+- strengthStiffnessHalfRange of it) and
+    // the two strengths, over [strengthLowFraction,
+    // strengthHighFraction] x the largest bond stress of the confirmation
+    // run, toward targets + strengthTargets jointly, each test run
+    // strengthExtentFactor further.
+    bool fitStrengths = true;
+    std::vector<CalibrationTarget> strengthTargets;
+    double strengthLowFraction = 0.05;
+    double strengthHighFraction = 1.5;
+    // Breakage only lowers the force at a given displacement, so the normal
+    // stiffness may only need to rise: its axial span is [low, high] x optimum.
+    double strengthStiffnessLow = 0.9;
+    double strengthStiffnessHigh = 2.0;
+    // The strength stage runs each test this much further than the stiffness
+    // stage did (which ends at the measured peak), so a peak can show.
+    double strengthExtentFactor = 1.5;
 };
 
 struct CalibrationResult {
@@ -49,7 +69,16 @@ struct CalibrationResult {
     std::vector<FactorCoding> ccdCoding;      // SI coding of the CCD factors
     OptimiserResult solutions;                // ranked, in CCD coded/actual units
     ParameterSet optimum;                     // base + calibrated factors
-    std::map<std::string, double> confirmed;  // target id -> mean simulated value
+    // The strength stage (empty unless it ran) and its confirmation.
+    bool strengthsFitted = false;
+    CalibrationStage strength;
+    std::vector<FactorCoding> strengthCoding;
+    OptimiserResult strengthSolutions;
+    CalibrationStage strengthConfirmation;
+    std::map<std::string, double> confirmed;  // target id -> mean simulated value (last confirmation)
+    // First replicate of each target test at the final optimum (overlays).
+    std::vector<SimulationResult> confirmationRuns;
+    std::vector<std::string> confirmationTests;  // their test labels
     std::map<std::string, double> confirmedErrorPercent;
     double confirmedCombinedErrorPercent = 0.0;
     std::vector<std::string> warnings;

@@ -1,7 +1,7 @@
 #include "fitting/calibration/Validation.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "core/Error.h"
@@ -10,8 +10,16 @@
 namespace petiolab::fitting {
 
 namespace {
+
 constexpr int kValidationStage = 5;
+
+Curve magnitudes(Curve c) {
+    for (double& v : c.x) v = std::abs(v);
+    for (double& v : c.y) v = std::abs(v);
+    return c;
 }
+
+}  // namespace
 
 ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const std::vector<CalibrationTarget>& heldOut,
                           const std::string& preset, int replicates, std::uint64_t seed, Feedback& feedback) {
@@ -40,7 +48,9 @@ ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const s
         row.relativeErrorPercent = relativeErrorPercent(t.measured, row.simulated);
         if (t.measuredCurve && curveOf.count(t.test)) {
             try {
-                row.rk = curveSimilarity(*t.measuredCurve, curveOf[t.test]->curve).rk;
+                // Magnitudes: a left-handed lab torsion runs negative in angle
+                // and torque while the solver reports a positive twist.
+                row.rk = curveSimilarity(magnitudes(*t.measuredCurve), magnitudes(curveOf[t.test]->curve)).rk;
             } catch (const Error& e) {
                 feedback.warning("R_k of " + t.test + ": " + e.message());
             }

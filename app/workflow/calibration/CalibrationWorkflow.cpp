@@ -1,12 +1,16 @@
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 
 #include "app/workflow/StudyAnalysis.h"
 #include "core/AtomicFile.h"
+#include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "fitting/calibration/LabFeatureSimulator.h"
 
 namespace petiolab::app {
 
@@ -15,16 +19,30 @@ namespace {
 using nlohmann::json;
 using fitting::CalibrationTarget;
 
+// The measured side of a target, named as fitting::addLabFeatures names the
+// simulated side (the same curve analysis reads both).
 std::optional<double> featureOf(const TestAnalysis& t, const std::string& feature) {
     if (t.force) {
         if (feature == "peak_force_N") return std::abs(t.force->peakForce_N());
-        if (feature == "slope_N_per_mm") return t.force->stiffness_N_per_m() * 1e-3;
-        if (feature == "energy_mJ") return t.force->workToPeak_J() * 1e3;
+        if (feature == "slope_N_per_mm" || feature == "stiffness_N_per_mm")
+            return std::abs(t.force->stiffness_N_per_m()) * 1e-3;
+        if (feature == "displacement_at_peak_mm") return std::abs(t.force->displacementAtPeak_m()) * 1e3;
+        if (feature == "energy_mJ") return std::abs(t.force->workToPeak_J()) * 1e3;
     }
     if (t.torsion) {
         if (feature == "peak_torque_Nmm") return std::abs(t.torsion->peakTorque_Nm()) * 1e3;
         if (feature == "slope_Nmm_per_rad") return std::abs(t.torsion->slope_Nm_per_rad()) * 1e3;
+        if (feature == "angle_at_peak_deg") return std::abs(t.torsion->angleAtPeak_rad()) * 180.0 / std::numbers::pi;
+        if (feature == "energy_mJ") return std::abs(t.torsion->curve.workToPeak) * 1e3;
+        if (feature == "G_MPa" && t.G_Pa) return *t.G_Pa * 1e-6;
     }
+    return std::nullopt;
+}
+
+// Abscissa at the peak of a test (m or rad), for the simulated test's extent.
+std::optional<double> peakAbscissa(const TestAnalysis& t) {
+    if (t.force) return std::abs(t.force->displacementAtPeak_m());
+    if (t.torsion) return std::abs(t.torsion->angleAtPeak_rad());
     return std::nullopt;
 }
 
@@ -36,11 +54,36 @@ std::string fmt(double v, int digits = 4) {
 
 }  // namespace
 
+std::pair<double, std::string> modelRadius(const Study& study, const CalibrationWorkflowOptions& options) {
+    if (options.radius_m > 0) return {options.radius_m, options.radiusKind};
+    // Equal-area circle of the study's own section records (U x t of the
+    // thin-wall U, DESIGN.md), averaged over the specimens that have one.
+    double area = 0.0;
+    int n = 0;
+    const auto it = study.results.find("sections");
+    if (it != study.results.end() && it->is_object())
+        for (const auto& [id, rec] : it->items()) {
+            const auto U = rec.find("U_mm"), t = rec.find("t_mm");
+            if (U != rec.end() && t != rec.end() && U->is_number() && t->is_number() && U->get<double>() > 0 &&
+                t->get<double>() > 0) {
+                area += U->get<double>() * t->get<double>() * 1e-6;
+                ++n;
+            }
+        }
+    if (n == 0) return {3.5e-3, "default 3.5 mm (the study has no section records with U_mm and t_mm)"};
+    const double r = std::sqrt(area / n / std::numbers::pi);
+    std::ostringstream os;
+    os << "equal-area circle of the mean U x t over " << n << " section records (" << std::setprecision(3)
+       << r * 1e3 << " mm)";
+    return {r, os.str()};
+}
+
 double studyErrorPercent(const std::string& id) {
     // Zhang et al. (2025), validation errors (DESIGN.md section 1).
     if (id == "tension.peak_force_N") return 4.46;
     if (id == "torsion.peak_torque_Nmm") return 8.8;
     if (id == "bending.peak_force_N") return 0.41;
+    if (id == "torsion.G_MPa") return 5.97;
     return -1.0;
 }
 
@@ -77,8 +120,21 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const std::ve
         t.measured = sum / n;
         SimulationRequest& q = t.request;
         q.protocol.kind = kind;
-        q.specimen.radius_m = options.radius_m;
-        q.specimen.radiusKind = options.radiusKind;
+        // Run the virtual test past the measured peak (mean abscissa at the
+        // peak x overrun) so that a simulated peak near the measured one can
+        // show; without breakage the "peak" is the end point.
+        double xSum = 0.0;
+        int xn = 0;
+        for (const auto& ta : analysis.tests)
+            if (ta.kind == kind && ta.error.empty())
+                if (const auto x = peakAbscissa(ta)) {
+                    xSum += *x;
+                    ++xn;
+                }
+        if (xn > 0 && options.extentOverrun > 0) q.protocol.endDisplacement = options.extentOverrun * xSum / xn;
+        const auto [radius, radiusKind] = modelRadius(study, options);
+        q.specimen.radius_m = radius;
+        q.specimen.radiusKind = radiusKind;
         if (first) {
             if (first->rateSi) q.protocol.rateSi = *first->rateSi;
             if (first->span_m) q.protocol.span_m = *first->span_m;
@@ -98,11 +154,17 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
                                          const CalibrationWorkflowOptions& options, Feedback& feedback) {
     CalibrationWorkflowResult r;
     r.targets = measuredTargets(study, options.targets, options, feedback);
-    r.heldOut = measuredTargets(study, options.holdout, options, feedback);
+    CalibrationWorkflowOptions heldOptions = options;
+    heldOptions.extentOverrun = options.validationOverrun;
+    r.heldOut = measuredTargets(study, options.holdout, heldOptions, feedback);
     fitting::RunPoolOptions po;
     po.jobs = options.jobs;
     po.cacheFolder = study.folder / "calibration" / "cache";
-    fitting::RunPool pool(simulator, po, factory);
+    // Simulated curves are read by the same curve analysis as the measured ones.
+    fitting::LabFeatureSimulator analysed(simulator);
+    fitting::SimulatorFactory analysedFactory;
+    if (factory) analysedFactory = [factory] { return std::make_unique<fitting::LabFeatureSimulator>(factory()); };
+    fitting::RunPool pool(analysed, po, analysedFactory);
 
     fitting::CalibrationParams p;
     p.factors = options.factors;
@@ -111,6 +173,18 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     p.preset = options.preset;
     p.replicates = options.replicates;
     p.seed = options.seed;
+    p.fitStrengths = options.fitStrengths;
+    if (options.fitStrengths) {
+        // What only breakage sets: where each calibration test peaks.
+        std::vector<std::string> specs;
+        for (const auto& t : r.targets) {
+            const std::string spec = t.test + (t.request.protocol.kind == TestKind::Torsion ? ".angle_at_peak_deg"
+                                                                                            : ".displacement_at_peak_mm");
+            if (std::find(specs.begin(), specs.end(), spec) == specs.end()) specs.push_back(spec);
+        }
+        r.strengthTargets = measuredTargets(study, specs, options, feedback);
+        p.strengthTargets = r.strengthTargets;
+    }
     const double calEnd = options.crossValidate ? 0.6 : 0.9;
     {
         SubFeedback fb(feedback, 0.0, calEnd);
@@ -136,8 +210,16 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
         s << (i ? ", " : "") << r.calibration.significant[i];
     s << "\nCalibrated parameters:\n";
     for (const auto& f : options.factors) s << "  " << f.name << " = " << fmt(r.calibration.optimum.values.at(f.name)) << "\n";
+    s << "Model section: circle of radius " << fmt(r.targets.front().request.specimen.radius_m * 1e3, 3) << " mm, "
+      << r.targets.front().request.specimen.radiusKind << "\n";
+    if (r.calibration.strengthsFitted)
+        s << "No bond broke at the stiffness optimum, so a strength stage fitted S_n and both strengths "
+             "to the peak(s) and where they occur ("
+          << r.calibration.strength.runs.size() << " runs)\n";
+    std::vector<fitting::CalibrationTarget> shown = r.targets;
+    if (r.calibration.strengthsFitted) shown.insert(shown.end(), r.strengthTargets.begin(), r.strengthTargets.end());
     s << "Calibration targets (confirmation run):\n";
-    for (const auto& t : r.targets)
+    for (const auto& t : shown)
         s << "  " << t.id() << ": measured " << fmt(t.measured) << ", simulated "
           << fmt(r.calibration.confirmed.at(t.id())) << ", R_f " << fmt(r.calibration.confirmedErrorPercent.at(t.id()), 3)
           << " %\n";
@@ -204,6 +286,32 @@ void writeCalibration(const CalibrationWorkflowResult& r, const std::filesystem:
           << '\n';
     }
     writeFileAtomically(folder / "validation.csv", v.str());
+    if (r.calibration.strengthsFitted) {
+        writeFileAtomically(folder / "strength.csv", r.calibration.strength.toCsv());
+        writeFileAtomically(folder / "strength_confirmation.csv", r.calibration.strengthConfirmation.toCsv());
+        writeFileAtomically(folder / "anova_strength.json", r.calibration.strength.analysis.dump(2));
+    }
+    // Curves for overlays: measured (first test of the kind) and simulated at the optimum.
+    const auto curves = folder / "curves";
+    std::filesystem::create_directories(curves);
+    auto writeMeasured = [&](const std::vector<fitting::CalibrationTarget>& ts) {
+        for (const auto& t : ts)
+            if (t.measuredCurve && !t.measuredCurve->x.empty())
+                writeCurveCsv(curves / (t.test + "_measured.csv"), *t.measuredCurve);
+    };
+    writeMeasured(r.targets);
+    writeMeasured(r.heldOut);
+    const auto& cr = r.calibration.confirmationRuns;
+    for (std::size_t i = 0; i < cr.size() && i < r.calibration.confirmationTests.size(); ++i)
+        if (!cr[i].curve.x.empty())
+            writeCurveCsv(curves / (r.calibration.confirmationTests[i] + "_simulated.csv"), cr[i].curve);
+    // validation.simulated holds one run per held-out test, in first-seen order.
+    std::vector<std::string> heldTests;
+    for (const auto& t : r.heldOut)
+        if (std::find(heldTests.begin(), heldTests.end(), t.test) == heldTests.end()) heldTests.push_back(t.test);
+    for (std::size_t i = 0; i < heldTests.size() && i < r.validation.simulated.size(); ++i)
+        if (!r.validation.simulated[i].curve.x.empty())
+            writeCurveCsv(curves / (heldTests[i] + "_simulated.csv"), r.validation.simulated[i].curve);
     writeFileAtomically(folder / "calibration.json", r.toJson().dump(2));
     writeFileAtomically(folder / "summary.txt", r.summary);
 }

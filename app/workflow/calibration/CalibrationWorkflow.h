@@ -20,15 +20,28 @@ namespace petiolab::app {
 
 struct CalibrationWorkflowOptions {
     std::vector<std::string> targets{"bending.peak_force_N"};  // "<test kind>.<feature>"
-    std::vector<std::string> holdout{"tension.peak_force_N", "torsion.peak_torque_Nmm"};
+    std::vector<std::string> holdout{"tension.peak_force_N", "tension.stiffness_N_per_mm", "torsion.peak_torque_Nmm",
+                                     "torsion.G_MPa"};
     std::vector<fitting::CalibrationFactor> factors = fitting::studyBondFactors();
     ParameterSet base;           // the other model parameters (the CLI loads a preset)
     std::string preset = "coarse";
     int replicates = 1;
     int jobs = 0;
     std::uint64_t seed = 1;
-    double radius_m = 3.5e-3;    // circle standing in for the section
-    std::string radiusKind = "default 3.5 mm";
+    // Circle standing in for the section; 0 = the equal-area circle of the
+    // study's section records (modelRadius).
+    double radius_m = 0.0;
+    std::string radiusKind = "as given";
+    // Each calibration test runs to this multiple of the measured mean
+    // abscissa at the peak (0 = the solver's default extent): to the peak, as
+    // the study calibrated the peak force; the strength stage runs 1.5x as far
+    // (CalibrationParams::strengthExtentFactor). Held-out tests run
+    // validationOverrun as far, so their simulated peak can show.
+    double extentOverrun = 1.0;
+    double validationOverrun = 1.5;
+    // Fit the bond strengths when the stiffness optimum breaks no bond
+    // (targets: the abscissa at the peak of each calibration test).
+    bool fitStrengths = true;
     bool crossValidate = false;
 };
 
@@ -38,6 +51,7 @@ struct CalibrationWorkflowResult {
     std::vector<fitting::CrossValidationFold> folds;
     std::vector<fitting::CalibrationTarget> targets;
     std::vector<fitting::CalibrationTarget> heldOut;
+    std::vector<fitting::CalibrationTarget> strengthTargets;  // used when the strength stage ran
     fitting::RunPoolStats runs;
     std::string summary;
     nlohmann::json toJson() const;
@@ -46,6 +60,10 @@ struct CalibrationWorkflowResult {
 // The study's own validation error (DESIGN.md section 1) for "<kind>.<feature>",
 // or a negative value when the study reports none.
 double studyErrorPercent(const std::string& targetId);
+
+// The model's circle: the user's radius, else the equal-area circle of the
+// study's section records, else 3.5 mm; with the words that say which.
+std::pair<double, std::string> modelRadius(const Study& study, const CalibrationWorkflowOptions& options);
 
 // Measured targets for "<kind>.<feature>" specs: the mean of that feature over
 // the study's analysed tests of that kind; the first such curve is kept for R_k.

@@ -1,0 +1,59 @@
+#include "fitting/calibration/LabFeatureSimulator.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/Error.h"
+#include "fitting/curves/CurveAnalysis.h"
+
+namespace petiolab::fitting {
+
+bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, std::string* why) {
+    const Curve& c = result.curve;
+    if (c.x.size() < 5 || c.x.size() != c.y.size()) {
+        if (why) *why = "the simulated curve has fewer than 5 points";
+        return false;
+    }
+    CurveAnalysisOptions o;
+    o.fitModels = false;  // only the features are compared; the model fits cost time
+    auto& f = result.features;
+    try {
+        if (request.protocol.kind == TestKind::Torsion) {
+            const TorsionFeatures t = analyseTorsion(c, o);
+            f["peak_torque_Nmm"] = std::abs(t.peakTorque_Nm()) * 1e3;
+            f["slope_Nmm_per_rad"] = std::abs(t.slope_Nm_per_rad()) * 1e3;
+            f["angle_at_peak_deg"] = std::abs(t.angleAtPeak_rad()) * 180.0 / std::numbers::pi;
+            f["energy_mJ"] = std::abs(t.curve.workToPeak) * 1e3;
+            const double r = request.specimen.radius_m;
+            if (r > 0.0 && request.specimen.sectionPolygon_m.empty()) {
+                const auto g = result.diagnostics.find("gauge_length_mm");
+                const double L = g != result.diagnostics.end() && g->second > 0 ? g->second * 1e-3
+                                                                                  : request.specimen.length_m;
+                const double J = std::numbers::pi * std::pow(r, 4) / 2.0;
+                f["G_MPa"] = std::abs(t.slope_Nm_per_rad()) * L / J * 1e-6;
+            }
+        } else {
+            const ForceFeatures t = analyseForce(c, request.protocol.kind, o);
+            f["peak_force_N"] = std::abs(t.peakForce_N());
+            f["slope_N_per_mm"] = std::abs(t.stiffness_N_per_m()) * 1e-3;
+            f["stiffness_N_per_mm"] = f["slope_N_per_mm"];
+            f["displacement_at_peak_mm"] = std::abs(t.displacementAtPeak_m()) * 1e3;
+            f["energy_mJ"] = std::abs(t.workToPeak_J()) * 1e3;
+        }
+    } catch (const Error& e) {
+        if (why) *why = e.message();
+        return false;
+    }
+    return true;
+}
+
+SimulationResult LabFeatureSimulator::run(const SimulationRequest& request, Feedback& feedback) {
+    SimulationResult r = inner_->run(request, feedback);
+    std::string why;
+    if (!addLabFeatures(r, request, &why) && !r.curve.x.empty())
+        r.warnings.push_back("the lab's curve analysis could not read the simulated curve (" + why +
+                             "); the solver's own features are used");
+    return r;
+}
+
+}  // namespace petiolab::fitting

@@ -1,0 +1,39 @@
+#pragma once
+// A Simulator wrapper that reads every simulated curve with the lab's own
+// curve analysis (fitting/curves), so a calibration compares like with like:
+// the same linear-window rule, the same peak smoothing and failure detection
+// for the measured and the simulated curve. The solver's own quick features
+// (its fixed-window slope, say) would otherwise differ from the measured
+// feature of the same name. Features the curve analysis does not produce
+// (broken bonds, energies) are kept from the solver; a run whose curve cannot
+// be analysed keeps the solver's features and says why in its warnings.
+#include <memory>
+#include <string>
+
+#include "core/Simulator.h"
+
+namespace petiolab::fitting {
+
+class LabFeatureSimulator : public Simulator {
+public:
+    explicit LabFeatureSimulator(Simulator& inner) : inner_(&inner) {}
+    explicit LabFeatureSimulator(std::unique_ptr<Simulator> owned) : owned_(std::move(owned)), inner_(owned_.get()) {}
+    SimulationResult run(const SimulationRequest& request, Feedback& feedback) override;
+    std::string version() const override { return inner_->version() + " + lab curve analysis 1"; }
+
+private:
+    std::unique_ptr<Simulator> owned_;
+    Simulator* inner_;
+};
+
+// Adds (or replaces) the lab-analysis features of result.curve, named as the
+// study analysis names them: force tests peak_force_N, slope_N_per_mm,
+// stiffness_N_per_mm, displacement_at_peak_mm, energy_mJ; torsion
+// peak_torque_Nmm, slope_Nmm_per_rad, angle_at_peak_deg, energy_mJ and, for a
+// circular section, G_MPa = slope x gauge length / J with J = pi r^4 / 2 (the
+// gauge length from the solver's diagnostics `gauge_length_mm`, else the
+// specimen length). Returns false (features untouched) when the curve has
+// fewer than 5 points or the analysis throws; `why` then says which.
+bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, std::string* why = nullptr);
+
+}  // namespace petiolab::fitting
