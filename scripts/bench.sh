@@ -10,10 +10,14 @@ threads="$(nproc)"
 quick="${1:-}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPETIOLAB_BUILD_GUI=OFF >/dev/null
 # --- DEM (sim/) ---
-cmake --build "$build" --target dem_throughput_bench dem_bending_bench --parallel "$threads"
+cmake --build "$build" --target dem_throughput_bench dem_bending_bench calibration_bench --parallel "$threads"
 # Runs LAMMPS and Yade (scripts/bench_yade_beam.py) itself and prints the ratios.
 (cd "$root" && "$build/bench/dem_throughput_bench" "$threads" $quick)
 # Bending: one thread (CPU time is the fair figure on a loaded machine), then all;
 # coarse@30 is the half-speed reference of the quasi-static check.
 (cd "$root" && "$build/bench/dem_bending_bench" 1 coarse coarse@30 default)
 (cd "$root" && "$build/bench/dem_bending_bench" "$threads" default)
+# --- calibration (issue 6): the whole path on the sample study, then a re-run
+# from the cache; the default preset takes minutes, so --quick skips it.
+(cd "$root" && "$build/bench/calibration_bench" coarse)
+if [ "$quick" != "--quick" ]; then (cd "$root" && "$build/bench/calibration_bench" default); fi
