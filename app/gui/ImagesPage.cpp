@@ -199,28 +199,33 @@ void ImagesPage::analyseCurrent() {
     else if (rec->pixelSize_m) scale = imaging::PixelScale::fromMicrometres(*rec->pixelSize_m * 1e6);
     const imaging::SectionAnalyzer analyzer(options());
     auto result = std::make_shared<imaging::SectionResult>();
-    auto grey = std::make_shared<cv::Mat>();
+    auto shown = std::make_shared<ShownResult>();
     if (job_ != 0) jobs_.cancel(job_);
     status_->setText(tr("analysing %1…").arg(QString::fromStdString(current_)));
     job_ = jobs_.start(
         tr("Section %1").arg(QString::fromStdString(current_)),
-        [analyzer, path, scale, result, grey](Feedback& fb) {
-            *grey = imaging::loadImage(path).grey;
+        [analyzer, path, scale, result, shown](Feedback& fb) {
+            const cv::Mat grey = imaging::loadImage(path).grey;
             *result = analyzer.analyzeFile(path, scale, fb);
+            prepareShown(*result, grey, *shown);
         },
-        [this, result, grey] { showResult(result, *grey); },
+        [this, result, shown] { showResult(result, shown); },
         [this](const QString& e) { status_->setText(tr("analysis failed: %1").arg(e)); });
 }
 
 int ImagesPage::analyseImage(const cv::Mat& grey, const imaging::PixelScale& scale, const std::string& label) {
     const imaging::SectionAnalyzer analyzer(options());
     auto result = std::make_shared<imaging::SectionResult>();
+    auto shown = std::make_shared<ShownResult>();
     const cv::Mat image = grey.clone();  // the worker owns its copy
     current_ = label;
     job_ = jobs_.start(
         tr("Section %1").arg(QString::fromStdString(label)),
-        [analyzer, image, scale, result, label](Feedback& fb) { *result = analyzer.analyze(image, scale, fb, label); },
-        [this, result, image] { showResult(result, image); },
+        [analyzer, image, scale, result, label, shown](Feedback& fb) {
+            *result = analyzer.analyze(image, scale, fb, label);
+            prepareShown(*result, image, *shown);
+        },
+        [this, result, shown] { showResult(result, shown); },
         [this](const QString& e) { status_->setText(tr("analysis failed: %1").arg(e)); });
     return job_;
 }
@@ -261,15 +266,21 @@ int ImagesPage::analyseAll() {
         });
 }
 
-void ImagesPage::showResult(std::shared_ptr<imaging::SectionResult> r, const cv::Mat& grey) {
+void ImagesPage::prepareShown(const imaging::SectionResult& r, const cv::Mat& grey, ShownResult& out) {
+    out.overlay = prepareSectionOverlay(r, grey);
+    out.json = r;
+}
+
+void ImagesPage::showResult(std::shared_ptr<imaging::SectionResult> r, std::shared_ptr<ShownResult> shown) {
+    // Only item and pixmap assignment here: the worker prepared the images,
+    // paths and JSON (prepareShown), so the event loop keeps turning.
     result_ = std::move(r);
     scene_->clear();
     layers_.clear();
-    scene_->addPixmap(QPixmap::fromImage(toQImage(grey)));
-    layers_ = addSectionOverlay(*scene_, *result_);
+    layers_ = addSectionOverlay(*scene_, shown->overlay);
     for (const auto& [layer, box] : toggles_) setLayerVisible(layer, box->isChecked());
     view_->fitInView(scene_->itemsBoundingRect(), Qt::KeepAspectRatio);
-    batch_[current_] = *result_;
+    batch_[current_] = std::move(shown->json);
     QString text = tr("%1: quality %2, scale from %3").arg(QString::fromStdString(current_),
                                                            QString::fromStdString(result_->quality),
                                                            QString::fromStdString(result_->scale.source));

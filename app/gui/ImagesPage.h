@@ -53,7 +53,13 @@ signals:
 private:
     void scheduleAnalysis();
     void analyseCurrent();
-    void showResult(std::shared_ptr<imaging::SectionResult> r, const cv::Mat& grey);
+    // What the worker prepares for display besides the result itself.
+    struct ShownResult {
+        SectionOverlayData overlay;
+        nlohmann::json json;
+    };
+    static void prepareShown(const imaging::SectionResult& r, const cv::Mat& grey, ShownResult& out);
+    void showResult(std::shared_ptr<imaging::SectionResult> r, std::shared_ptr<ShownResult> shown);
     void fillResults();
     void exportCsv();
     bool eventFilter(QObject* watched, QEvent* event) override;

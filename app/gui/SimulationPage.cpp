@@ -185,15 +185,20 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
+    // The form scrolls; Run, Cancel and the status stay in sight below it.
+    auto* formWidget = new QWidget;
+    formWidget->setLayout(form);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(formWidget);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(formWidget->sizeHint().width() + 24);
     auto* side = new QWidget;
     auto* sideLayout = new QVBoxLayout(side);
-    sideLayout->addLayout(form);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    sideLayout->addWidget(scroll, 1);
     sideLayout->addLayout(buttons);
     sideLayout->addWidget(status_);
-    sideLayout->addStretch();
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(side);
-    scroll->setWidgetResizable(true);
 
     simGraph_ = plot_->addGraph();
     simGraph_->setPen(QPen(QColor(0, 90, 200), 2));
@@ -224,7 +229,7 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     rightLayout->addWidget(similarity_);
     rightLayout->addLayout(exports);
     auto* split = new QSplitter(Qt::Horizontal);
-    split->addWidget(scroll);
+    split->addWidget(side);
     split->addWidget(right);
     split->setStretchFactor(1, 1);
     auto* layout = new QVBoxLayout(this);

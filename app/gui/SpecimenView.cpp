@@ -7,7 +7,15 @@
 namespace petiolab::app {
 
 SpecimenView::SpecimenView(QWidget* parent)
-    : QCustomPlot(parent), scale_(new QCPColorScale(this)), gradient_(QCPColorGradient::gpJet), bonds_(nullptr) {
+    : QCustomPlot(parent), scale_(new QCPColorScale(this)), bonds_(nullptr) {
+    // Viridis-like (dark blue, teal, green, yellow): no red in it, so the red
+    // broken bonds stand out over the most displaced spheres.
+    gradient_.clearColorStops();
+    gradient_.setColorStopAt(0.0, QColor(68, 1, 84));
+    gradient_.setColorStopAt(0.25, QColor(59, 82, 139));
+    gradient_.setColorStopAt(0.5, QColor(33, 145, 140));
+    gradient_.setColorStopAt(0.75, QColor(94, 201, 98));
+    gradient_.setColorStopAt(1.0, QColor(253, 231, 37));
     setObjectName("specimenView");
     xAxis->setLabel(tr("x along the specimen (mm)"));
     yAxis->setLabel(tr("z (mm)"));
@@ -27,7 +35,7 @@ SpecimenView::SpecimenView(QWidget* parent)
         bins_.push_back(g);
     }
     bonds_ = new QCPCurve(xAxis, yAxis);
-    bonds_->setPen(QPen(QColor(220, 0, 0), 2.0));
+    bonds_->setPen(QPen(QColor(230, 0, 0), 2.5));
     bonds_->setName(tr("broken bonds"));
     xAxis->setRange(0, 20);
     yAxis->setRange(-5, 5);

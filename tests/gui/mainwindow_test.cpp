@@ -327,9 +327,16 @@ private slots:
 
         auto w = makeWindow();
         w->pages()->setCurrentWidget(w->imagesPage());
+        // The window's first layout and paint (fonts, styles) happen once, before
+        // any analysis: let them pass so the gaps below are the analysis's.
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QTest::qWait(300);
         // Responsive = no long stall of the event loop: the longest gap
-        // between 10 ms timer ticks stays well under a second (the machine
-        // may be loaded, so the tick rate itself is not asserted).
+        // between 10 ms timer ticks stays under 300 ms (the machine may be
+        // loaded, so the tick rate itself is not asserted). Measured on a
+        // 2-core machine at load 5: 80-110 ms; with the overlay images built on
+        // the GUI thread (before SectionOverlay's prepare/add split) the result
+        // alone stalled it for about 1.4 s.
         int ticks = 0;
         qint64 maxGap = 0;
         QElapsedTimer sinceTick;
@@ -346,8 +353,9 @@ private slots:
         QVERIFY(w->jobs().waitForAll(120000));
         const double ms = static_cast<double>(elapsed.elapsed());
         QVERIFY(w->imagesPage()->result() != nullptr);
-        QVERIFY2(ticks > 10 && maxGap < 1000,
-                 qPrintable(QString("%1 ticks in %2 ms, longest gap %3 ms").arg(ticks).arg(ms).arg(maxGap)));
+        const QString info = QString("%1 ticks in %2 ms, longest gap %3 ms").arg(ticks).arg(ms).arg(maxGap);
+        qInfo("%s", qPrintable(info));
+        QVERIFY2(ticks > 10 && maxGap < 300, qPrintable(info));
         const double area_mm2 = w->imagesPage()->result()->geometry.area * 1e6;
         QVERIFY2(std::abs(area_mm2 - areaExpected) < 0.01 * areaExpected,
                  qPrintable(QString("%1 vs %2").arg(area_mm2).arg(areaExpected)));

@@ -230,6 +230,9 @@ private slots:
         page.spanSpin()->setValue(30.0);
         page.endSpin()->setValue(3.0);
         page.qualityCombo()->setCurrentText("default");
+        // The window's first layout and paint happen once, before the run.
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QTest::qWait(300);
         int ticks = 0;
         qint64 maxGap = 0;
         QElapsedTimer sinceTick;
