@@ -26,10 +26,28 @@ std::string jsonCell(const json& v, int digits) {
     return v.dump();
 }
 
+std::string shortFactorName(const std::string& column) {
+    // The study's symbols (DESIGN.md, Table 3), with the unit the value is in.
+    static const std::pair<const char*, const char*> symbols[] = {
+        {"bond_normal_stiffness_N_per_m3", "S_n (N/m³)"}, {"bond_shear_stiffness_N_per_m3", "S_t (N/m³)"},
+        {"bond_normal_strength_Pa", "σ_max (Pa)"},        {"bond_shear_strength_Pa", "τ_max (Pa)"},
+        {"bond_disk_scale", "R_B/r (–)"}};
+    const std::string suffix = "_coded";
+    const bool coded = column.size() > suffix.size() && column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0;
+    const std::string base = coded ? column.substr(0, column.size() - suffix.size()) : column;
+    for (const auto& [name, symbol] : symbols)
+        if (base == name) {
+            const std::string sym = symbol;
+            return coded ? sym.substr(0, sym.find(' ')) + " coded" : sym;
+        }
+    if (column == "error_percent") return "error %";
+    return column;
+}
+
 ReportTable calibrationStageTable(const CalibrationStageTable& s, const std::string& title) {
     ReportTable t;
     t.title = title;
-    t.headers = s.columns;
+    for (const auto& c : s.columns) t.headers.push_back(shortFactorName(c));
     for (std::size_t r = 0; r < s.text.size(); ++r) {
         std::vector<std::string> row;
         for (std::size_t c = 0; c < s.columns.size(); ++c) {

@@ -41,6 +41,10 @@ ReportTable confirmationTable(const CalibrationResults& r);
 // (Zhang et al. 2025) and whether we beat it.
 ReportTable validationTable(const CalibrationResults& r);
 
+// Column names of the stage tables: the study's symbols for the five bond
+// factors (S_n, S_t, σ_max, τ_max, R_B/r) with their units; others unchanged.
+std::string shortFactorName(const std::string& column);
+
 // A JSON number (or null) in the tables' format.
 std::string jsonCell(const nlohmann::json& v, int digits = 4);
 

@@ -50,6 +50,10 @@ ReportTable sectionsTable(const nlohmann::json& sections) {
 // The analysis keeps only numbers, so the image is analysed again here, with
 // the scale the study analysis gives it.
 void addSectionOverlays(ReportDocument& doc, const Study& study) {
+    if (study.images.empty()) return;
+    doc.paragraph("Section images as the Images page draws them: green outline (yellow: holes), magenta bundles, "
+                  "centroid (yellow dot) and principal axes (dashed red: major, blue: minor), cyan centre-line, wall "
+                  "thickness along it (blue thin → red thick).");
     const imaging::SectionAnalyzer analyzer;
     for (const auto& im : study.images) {
         try {
@@ -62,9 +66,7 @@ void addSectionOverlays(ReportDocument& doc, const Study& study) {
             if (picture.isNull()) continue;
             const int w = 640;
             const int h = std::clamp(static_cast<int>(w * picture.height() / std::max(1, picture.width())) + 40, 200, 900);
-            doc.figure(im.id + (im.part.empty() ? "" : " (" + im.part + ")") +
-                           ": green outline, magenta bundles, centroid and principal axes (dashed), centre-line (cyan), "
-                           "wall thickness (blue thin → red thick)",
+            doc.figure(im.id + (im.part.empty() ? "" : " (" + im.part + ")"),
                        [section, picture](QCustomPlot& plot) { drawSectionOverlayFigure(plot, picture, *section); }, w, h);
         } catch (const Error& e) {
             doc.paragraph(im.id + ": no overlay (" + e.message() + ")");

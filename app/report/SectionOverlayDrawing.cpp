@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <QPainter>
 #include <qcustomplot.h>
@@ -119,7 +120,7 @@ QImage renderSectionOverlay(const cv::Mat& grey, const imaging::SectionResult& r
 }
 
 void drawSectionOverlayFigure(QCustomPlot& plot, const QImage& overlay, const imaging::SectionResult& r) {
-    resetFigureLayout(plot, r.image + " — outline, bundles, centroid and principal axes, centre-line, wall thickness");
+    resetFigureLayout(plot, std::filesystem::path(r.image).filename().string() + ": section analysis overlay");
     const bool mm = r.scaleKnown && r.scale.isKnown();
     const double W = overlay.width() * (mm ? r.scale.dx_m * 1e3 : 1.0), H = overlay.height() * (mm ? r.scale.dy_m * 1e3 : 1.0);
     auto* item = new QCPItemPixmap(&plot);

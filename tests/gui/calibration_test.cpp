@@ -21,6 +21,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <fstream>
+#include <optional>
 #include <qcustomplot.h>
 
 #include "CalibrationStandIn.h"
@@ -63,18 +64,17 @@ fitting::SimulatorFactory standInFactory(bool block = false) {
 }
 
 // The sample study copied under the build folder, with a calibration/ folder
-// written by the workflow on the stand-in.
-fs::path calibratedStudy(const std::string& name) {
-    const fs::path dir = testRoot() / name;
+// written by the workflow on the stand-in; returns the result in memory too.
+CalibrationWorkflowResult calibrateStudy(const fs::path& dir) {
     fs::remove_all(dir);
     fs::copy(sampleStudy(), dir, fs::copy_options::recursive);
     fs::remove_all(dir / "calibration");
     const Study study = loadStudy(dir, true);
     CalibrationStandIn sim;
     NullFeedback quiet;
-    const CalibrationWorkflowResult r = runCalibration(study, sim, standInFactory(), standInOptions(), quiet);
+    CalibrationWorkflowResult r = runCalibration(study, sim, standInFactory(), standInOptions(), quiet);
     writeCalibration(r, dir / "calibration");
-    return dir;
+    return r;
 }
 
 struct Csv {
@@ -158,22 +158,32 @@ Eigen::VectorXd column(const Csv& c, const std::string& name) {
 class CalibrationPageTest : public QObject {
     Q_OBJECT
     fs::path study_;
+    std::optional<CalibrationWorkflowResult> result_;
+    std::unique_ptr<MainWindow> window_;  // one window on study_, shared by the read-only tests
 
 private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName("PetioLabTest");
         QCoreApplication::setApplicationName("petiolab-gui-calibration-test");
-        study_ = calibratedStudy("calib-study");
+        study_ = testRoot() / "calib-study";
+        result_ = calibrateStudy(study_);
         QVERIFY(fs::exists(study_ / "calibration" / "calibration.json"));
+        window_ = makeWindow();
+        QVERIFY(window_->openStudy(study_));
+    }
+
+    void cleanupTestCase() {
+        window_->jobs().cancelAll();
+        window_->jobs().waitForAll(30000);
+        window_.reset();
     }
 
     // The page shows what summary.txt, validation.csv and the stage CSVs say.
     void pageShowsTheNumbersOfTheCliFiles() {
-        auto w = makeWindow();
-        QVERIFY(w->openStudy(study_));
+        MainWindow* w = window_.get();
         CalibrationPage* page = w->calibrationPage();
-        QVERIFY(page->results() != nullptr);
+        QVERIFY2(page->results() != nullptr, qPrintable(page->statusLabel()->text()));
         const fs::path cal = study_ / "calibration";
 
         // Validation table against summary.txt's lines
@@ -236,6 +246,9 @@ private slots:
             QTableWidget* t = page->table(stage);
             QCOMPARE(t->rowCount(), static_cast<int>(c.rows.size()));
             QCOMPARE(t->columnCount(), static_cast<int>(c.header.size()));
+            // Factor columns carry the study's symbols and units (DESIGN.md, Table 3).
+            const int sn = c.col("bond_normal_stiffness_N_per_m3");
+            if (sn >= 0) QCOMPARE(t->horizontalHeaderItem(sn)->text(), QString("S_n (N/m³)"));
             for (std::size_t r = 0; r < c.rows.size(); ++r)
                 for (std::size_t k = 0; k < c.header.size(); ++k) {
                     const std::string expected = (c.header[k] == "point" || c.header[k] == "replicate" || c.header[k] == "seed")
@@ -267,17 +280,10 @@ private slots:
 
     // The in-memory result of a run and the files it writes give one set of tables.
     void inMemoryResultMatchesTheFiles() {
-        const fs::path dir = testRoot() / "calib-memory";
-        fs::remove_all(dir);
-        fs::copy(study_, dir, fs::copy_options::recursive);
-        fs::remove_all(dir / "calibration");
-        const Study study = loadStudy(dir, true);
-        CalibrationStandIn sim;
-        NullFeedback quiet;
-        const auto r = runCalibration(study, sim, standInFactory(), standInOptions(), quiet);
-        writeCalibration(r, dir / "calibration");
+        const CalibrationWorkflowResult& r = *result_;
+        const Study study = loadStudy(study_, true);
         const CalibrationResults mem = calibrationResultsOf(r, r.summary);
-        const CalibrationResults disk = loadCalibrationResults(dir / "calibration");
+        const CalibrationResults disk = loadCalibrationResults(study_ / "calibration");
         QCOMPARE(validationTable(mem).rows, validationTable(disk).rows);
         QCOMPARE(optimumTable(mem).rows, optimumTable(disk).rows);
         for (std::size_t i = 0; i < mem.stages.size(); ++i)
@@ -293,7 +299,12 @@ private slots:
             for (const auto& d : withCurves.overlays)
                 if (d.test == o.test) {
                     found = true;
-                    QCOMPARE(d.simulated.y, o.simulated.y);
+                    // calibration/curves/*.csv print a limited number of digits.
+                    QCOMPARE(d.simulated.y.size(), o.simulated.y.size());
+                    double peak = 0;
+                    for (double y : o.simulated.y) peak = std::max(peak, std::abs(y));
+                    for (std::size_t i = 0; i < o.simulated.y.size(); ++i)
+                        QVERIFY(std::abs(d.simulated.y[i] - o.simulated.y[i]) <= 1e-6 * peak);
                     QVERIFY(!d.measured.empty());
                 }
             QVERIFY2(found, o.test.c_str());
@@ -303,9 +314,7 @@ private slots:
     // The Pareto chart: bars = |Lenth effects| sorted, ME/SME lines = fitting's
     // Lenth margins for the effects of screening.csv.
     void paretoLinesAreLenthsMargins() {
-        auto w = makeWindow();
-        QVERIFY(w->openStudy(study_));
-        CalibrationPage* page = w->calibrationPage();
+        CalibrationPage* page = window_->calibrationPage();
         const Csv c = readCsv(study_ / "calibration" / "screening.csv");
         std::vector<std::string> names;
         for (const auto& f : fitting::studyBondFactors()) names.push_back(f.name);
@@ -339,9 +348,7 @@ private slots:
 
     // The contour is the fitted surface: at every grid node and at the optimum.
     void contourIsTheFittedSurface() {
-        auto w = makeWindow();
-        QVERIFY(w->openStudy(study_));
-        CalibrationPage* page = w->calibrationPage();
+        CalibrationPage* page = window_->calibrationPage();
         const auto& json = page->results()->json;
         std::vector<fitting::FactorCoding> coding;
         std::vector<std::string> names;
@@ -407,7 +414,7 @@ private slots:
         auto w = makeWindow();
         QVERIFY(w->openStudy(dir));
         CalibrationPage* page = w->calibrationPage();
-        QVERIFY(page->results() != nullptr);
+        QVERIFY2(page->results() != nullptr, qPrintable(page->statusLabel()->text()));
         const std::string before = readFile(dir / "calibration" / "calibration.json");
         const QString measuredBefore = cell(*page->table("validation"), 0, "simulated");
         const int screeningRows = page->table("screening")->rowCount();
@@ -445,8 +452,7 @@ private slots:
 
     // Every tab of the page to PNG, and the report with the calibration to PDF.
     void pageAndReportRender() {
-        auto w = makeWindow();
-        QVERIFY(w->openStudy(study_));
+        MainWindow* w = window_.get();
         w->pages()->setCurrentWidget(w->calibrationPage());
         CalibrationPage* page = w->calibrationPage();
         const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "overlays", "summary"};
