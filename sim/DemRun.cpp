@@ -38,9 +38,13 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     vo.endDisplacement =
         protocol.endDisplacement > 0 ? protocol.endDisplacement : VirtualTestOptions::defaultEndDisplacement(protocol.kind);
     vo.curvePoints = s.curvePoints;
+    if (s.fixtures == "mesh") vo.meshFixtures = true;
+    else if (!s.fixtures.empty() && s.fixtures != "analytic")
+        throw Error("unknown fixtures '" + s.fixtures + "' (known: analytic, mesh)");
     const double labDuration = vo.endDisplacement / vo.labRate;
     vo.speedup = s.speedup > 0 ? s.speedup : std::max(1.0, labDuration / rep.preset.loadingTime_s);
     rep.speedup = vo.speedup;
+    rep.meshFixtures = vo.meshFixtures;
     VirtualTest test(*dm.world, dm.info, vo);
 
     std::unique_ptr<VtkSeries> vtk;
@@ -114,7 +118,10 @@ std::string summaryJson(const DemRunReport& r, const SimulationProtocol& p, cons
                      {"radius_kind", g.radiusKind.empty() ? "as given" : g.radiusKind},
                      {"section_polygon_vertices", g.sectionPolygon_m.size()},
                      {"section_area_mm2", r.info.sectionArea_m2 * 1e6}};
-    if (p.kind == TestKind::Bending) j["span_mm"] = p.span_m * 1e3;
+    if (p.kind == TestKind::Bending) {
+        j["span_mm"] = p.span_m * 1e3;
+        j["fixtures"] = r.meshFixtures ? "mesh" : "analytic";
+    }
     j["speedup"] = r.speedup;
     j["quasi_static"] = r.test.quasiStatic;
     j["features"] = r.test.features;

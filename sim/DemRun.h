@@ -20,6 +20,7 @@ struct DemRunSettings {
     double speedup = 0.0;            // 0 = from the preset's loading time
     double massScale = 0.0;          // 0 = the preset's
     std::string packing;             // empty = the preset's
+    std::string fixtures = "analytic";  // bending supports and indenter: "analytic" cylinders or "mesh"
     std::uint64_t seed = 1;
     int threads = 1;
     std::filesystem::path outDir;    // empty = write nothing
@@ -35,6 +36,7 @@ struct DemRunReport {
     SpecimenInfo info;
     ResolutionPreset preset;  // as used (after overrides)
     double speedup = 0.0;
+    bool meshFixtures = false;  // bending: triangle-mesh supports and indenter
     double wall_s = 0.0;
     std::vector<BondBreakEvent> events;
     std::vector<std::string> files;

@@ -84,15 +84,17 @@ void VirtualTest::setUpBending() {
         zMax = std::max(zMax, p.x[i].z() + p.radius[i]);
         yAbs = std::max(yAbs, std::abs(p.x[i].y()) + p.radius[i]);
     }
-    const int fixture = world_.materials().find("fixture") >= 0 ? world_.materials().find("fixture") : 0;
+    const int fixtureMaterial = world_.materials().find("fixture") >= 0 ? world_.materials().find("fixture") : 0;
     const double half = yAbs + 2 * p.maxRadius();
     const Vec3 axis(0, 1, 0);
-    support1_ = world_.addWall(Wall::cylinder("support 1", {0.5 * (L - o_.span_m), 0, zMin - o_.supportRadius_m}, axis,
-                                              o_.supportRadius_m, half, fixture));
-    support2_ = world_.addWall(Wall::cylinder("support 2", {0.5 * (L + o_.span_m), 0, zMin - o_.supportRadius_m}, axis,
-                                              o_.supportRadius_m, half, fixture));
-    Wall ind = Wall::cylinder("indenter", {0.5 * L, 0, zMax + o_.indenterRadius_m}, axis, o_.indenterRadius_m, half,
-                              fixture);
+    auto fixture = [&](const char* name, const Vec3& centre, double radius) {
+        if (o_.meshFixtures)
+            return Wall::fromMesh(name, centre, meshCylinder(radius, half, axis, o_.meshSegments), fixtureMaterial);
+        return Wall::cylinder(name, centre, axis, radius, half, fixtureMaterial);
+    };
+    support1_ = world_.addWall(fixture("support 1", {0.5 * (L - o_.span_m), 0, zMin - o_.supportRadius_m}, o_.supportRadius_m));
+    support2_ = world_.addWall(fixture("support 2", {0.5 * (L + o_.span_m), 0, zMin - o_.supportRadius_m}, o_.supportRadius_m));
+    Wall ind = fixture("indenter", {0.5 * L, 0, zMax + o_.indenterRadius_m}, o_.indenterRadius_m);
     ind.velocity = {0, 0, -simSpeed_};
     indenter_ = world_.addWall(ind);
 }

@@ -32,6 +32,10 @@ struct VirtualTestOptions {
     double clampLength_m = 0.010;  // gripped length at each end (tension, torsion)
     double supportRadius_m = 0.005;
     double indenterRadius_m = 0.005;
+    // Bending: supports and indenter as triangle meshes (faceted cylinders with a
+    // vertex line at the contact) instead of analytic cylinders.
+    bool meshFixtures = false;
+    int meshSegments = 64;
     int curvePoints = 500;
     // Quasi-static thresholds: warn above these.
     double maxKineticRatio = 0.05;

@@ -32,8 +32,50 @@ Wall Wall::cylinder(std::string name, const Vec3& centre, const Vec3& axis, doub
     return w;
 }
 
+Wall Wall::fromMesh(std::string name, const Vec3& origin, TriangleMesh mesh, int material) {
+    if (mesh.triangles.empty()) throw Error("mesh wall '" + name + "' has no triangles");
+    for (const auto& t : mesh.triangles)
+        for (int v : t)
+            if (v < 0 || v >= static_cast<int>(mesh.vertices.size()))
+                throw Error("mesh wall '" + name + "' names a missing vertex " + std::to_string(v));
+    Wall w;
+    w.name = std::move(name);
+    w.shape = WallShape::Mesh;
+    w.point = origin;
+    w.material = material;
+    w.meshReach = mesh.boundingRadius();
+    w.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+    return w;
+}
+
 WallContactGeometry wallContact(const Wall& wall, const Vec3& x, double r) {
     WallContactGeometry g;
+    if (wall.shape == WallShape::Mesh) {
+        const Vec3 rel = x - wall.point;
+        if (rel.norm() > wall.meshReach + r) return g;
+        const TriangleMesh& m = *wall.mesh;
+        double best = r * r;
+        ClosestPoint nearest;
+        for (const auto& t : m.triangles) {
+            const ClosestPoint q = closestPointOnTriangle(rel, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+            const double d2 = (rel - q.point).squaredNorm();
+            if (d2 < best) {
+                best = d2;
+                nearest = q;
+                g.touching = true;
+            }
+        }
+        if (!g.touching) return g;
+        const double dist = std::sqrt(best);
+        if (dist == 0.0) {  // centre on the surface: no direction to push it
+            g.touching = false;
+            return g;
+        }
+        g.overlap = r - dist;
+        g.normal = (rel - nearest.point) / dist;
+        g.region = nearest.region;
+        return g;
+    }
     if (wall.shape == WallShape::Plane) {
         const double dist = (x - wall.point).dot(wall.direction);
         if (dist >= r || dist <= -r) return g;  // far side: a sphere through the plane is not held
