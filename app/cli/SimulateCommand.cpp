@@ -32,6 +32,7 @@ struct SimulateOptions {
     double massScale = 0.0;
     std::string quality = "default";
     std::string packing;
+    std::string fixtures = "analytic";
     std::uint64_t seed = 1;
     int threads = 1;
     long vtkEvery = 0;
@@ -82,6 +83,7 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     s.speedup = o.speedup;
     s.massScale = o.massScale;
     s.packing = o.packing;
+    s.fixtures = o.fixtures;
     s.seed = o.seed;
     s.threads = o.threads;
     s.outDir = o.out;
@@ -127,6 +129,8 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--mass-scale", o->massScale, "Mass scaling factor (>= 1)");
     cmd->add_option("--quality", o->quality, "Resolution preset: coarse | default | fine")->capture_default_str();
     cmd->add_option("--packing", o->packing, "hcp | sc | random (default hcp)");
+    cmd->add_option("--fixtures", o->fixtures, "Bending supports and indenter: analytic | mesh (triangle-mesh cylinders)")
+        ->capture_default_str();
     cmd->add_option("--seed", o->seed, "Seed of the random packing")->capture_default_str();
     cmd->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
     cmd->add_option("--vtk-every", o->vtkEvery, "Write a VTK frame every N steps (needs --out)");
