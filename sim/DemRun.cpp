@@ -1,5 +1,6 @@
 #include "sim/DemRun.h"
 
+#include <algorithm>
 #include <chrono>
 #include <numbers>
 
@@ -19,9 +20,12 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     rep.preset = resolutionPreset(s.preset);
     if (s.diameter_m > 0) rep.preset.diameter_m = s.diameter_m;
     if (s.massScale > 0) rep.preset.massScale = s.massScale;
-    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
+
     ModelParameters model = ModelParameters::fromParameterSet(parameters);
     if (!parameters.values.count("local_damping")) model.localDamping = rep.preset.localDamping;
+    // The run's own setting first (CLI --packing), then the parameter set's option.
+    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
+    else if (!model.packing.empty()) rep.preset.packing = parsePackingKind(model.packing);
 
     PackingOptions po;
     po.kind = rep.preset.packing;
@@ -89,6 +93,29 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["energy_external_work_J"] = e.externalWork;
     d["energy_dissipated_J"] = e.externalWork - e.kinetic() - e.bondStrain - e.contactStrain;
     d["memory_bytes_per_particle"] = static_cast<double>(dm.world->memoryBytes()) / std::max(1, dm.info.particles);
+    // The length the lab's formulas see: between the clamps (tension, torsion) or the span.
+    d["gauge_length_mm"] = (protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLength_m) * 1e3;
+    // Stresses the intact bonds carry at the end: the scale on which bond
+    // strengths act, so a calibration can choose strength ranges that break
+    // bonds (the study's strengths never do, DESIGN.md).
+    {
+        std::vector<double> sn, st;
+        for (const Bond& b : dm.world->bonds())
+            if (b.broken == BondBreakMode::None) {
+                sn.push_back(bondNormalStress(b, dm.world->bondConstants(b)));
+                st.push_back(bondShearStress(b, dm.world->bondConstants(b)));
+            }
+        auto quantile = [](std::vector<double>& v, double q) {
+            if (v.empty()) return 0.0;
+            const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+            return v[k];
+        };
+        d["bond_normal_stress_p90_Pa"] = quantile(sn, 0.9);
+        d["bond_shear_stress_p90_Pa"] = quantile(st, 0.9);
+        d["bond_normal_stress_max_Pa"] = quantile(sn, 1.0);
+        d["bond_shear_stress_max_Pa"] = quantile(st, 1.0);
+    }
 
     if (!s.outDir.empty()) {
         const std::string kind = toString(protocol.kind);

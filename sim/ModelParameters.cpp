@@ -7,6 +7,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/JsonReader.h"
+#include "sim/Packing.h"
 
 namespace petiolab::sim {
 
@@ -70,9 +71,16 @@ ModelParameters ModelParameters::fromParameterSet(const ParameterSet& set) {
         if (key == "contact_law") m.contactLaw = value;
         else if (key == "rolling_law") m.rollingLaw = value;
         else if (key == "bond_law") m.bondLaw = value;
-        else
+        else if (key == "packing") {
+            try {
+                parsePackingKind(value);
+            } catch (const Error& e) {
+                throw Error("parameter set '" + set.name + "': option packing: " + e.message());
+            }
+            m.packing = value;
+        } else
             throw Error("parameter set '" + set.name + "': unknown option '" + key +
-                        "' (known: contact_law, rolling_law, bond_law)");
+                        "' (known: contact_law, rolling_law, bond_law, packing)");
     }
     auto positive = [&](double v, const char* what) {
         if (!(v > 0.0)) throw Error("parameter set '" + set.name + "': " + what + " must be positive");
@@ -99,6 +107,7 @@ ParameterSet ModelParameters::toParameterSet(const std::string& name) const {
     p.options["contact_law"] = contactLaw;
     p.options["rolling_law"] = rollingLaw;
     p.options["bond_law"] = bondLaw;
+    if (!packing.empty()) p.options["packing"] = packing;
     return p;
 }
 

@@ -35,6 +35,11 @@ struct ModelParameters {
     std::string contactLaw = "hertz-mindlin";
     std::string rollingLaw = "constant-torque";
     std::string bondLaw = "bonding-v2";
+    // Packing of the specimen ("hcp", "sc", "random"); empty = the resolution
+    // preset's. An option of the parameter set so that it is part of a run's
+    // identity (the calibration cache keys on the parameters): replicates need
+    // "random", since a lattice does not depend on the seed.
+    std::string packing;
 
     double youngsModulus_Pa() const { return 2.0 * shearModulus_Pa * (1.0 + poisson); }
 

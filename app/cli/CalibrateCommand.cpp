@@ -9,6 +9,7 @@
 #include "core/StudyIO.h"
 #include "sim/DemSimulator.h"
 #include "sim/ModelParameters.h"
+#include "sim/Packing.h"
 
 namespace petiolab::app {
 
@@ -27,6 +28,7 @@ struct CalibrateOptions {
     std::uint64_t seed = 1;
     double radius_mm = 0.0;  // 0 = equal-area circle of the study's section records
     bool noStrengths = false;
+    std::string packing;  // empty = the resolution preset's
     bool crossValidate = false;
     bool json = false;
 };
@@ -72,6 +74,10 @@ void run(const CalibrateOptions& o, CliContext& ctx) {
     for (const auto& f : w.factors)
         if (!w.base.values.count(f.name))
             throw Error("factor '" + f.name + "' is not a parameter of the base set '" + o.base + "'");
+    if (!o.packing.empty()) {
+        sim::parsePackingKind(o.packing);  // a bad name fails here, not in the first run
+        w.base.options["packing"] = o.packing;  // part of every run's cache key
+    }
     w.preset = o.preset;
     w.replicates = o.replicates;
     w.jobs = o.jobs;
@@ -113,6 +119,9 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--radius-mm", o->radius_mm,
                     "Radius of the circular model section (mm); default: the equal-area circle of the study's "
                     "section records");
+    cmd->add_option("--packing", o->packing,
+                    "Specimen packing hcp|sc|random (default: the preset's); replicates need random, a lattice "
+                    "does not change with the seed");
     cmd->add_flag("--no-strengths", o->noStrengths,
                   "Do not fit the bond strengths when the stiffness optimum breaks no bond");
     cmd->add_flag("--cross-validate", o->crossValidate, "Also calibrate on all tests but one, for each");

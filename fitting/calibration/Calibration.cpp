@@ -96,6 +96,20 @@ std::vector<std::map<std::string, double>> pointMeans(const CalibrationStage& s,
     return m;
 }
 
+// True when every point's replicates gave exactly the same values: the
+// simulator ignores the seed (a lattice packing), so there is no pure error.
+bool replicatesIdentical(const CalibrationStage& s) {
+    std::map<int, std::map<std::string, double>> firstOf;
+    bool anyReplicate = false;
+    for (const auto& r : s.runs) {
+        auto [it, inserted] = firstOf.emplace(r.point, r.values);
+        if (inserted) continue;
+        anyReplicate = true;
+        if (it->second != r.values) return false;
+    }
+    return anyReplicate;
+}
+
 Eigen::MatrixXd codedMatrix(const CalibrationStage& s) {
     Eigen::MatrixXd X(static_cast<int>(s.runs.size()), static_cast<int>(s.runs.front().coded.size()));
     for (int i = 0; i < X.rows(); ++i)
@@ -296,6 +310,9 @@ CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feed
                                  coded, fb);
     }
     out.screening.name = "screening";
+    if (reps > 1 && replicatesIdentical(out.screening))
+        out.warnings.push_back("the replicates gave identical results (the simulator ignores the seed, e.g. a lattice "
+                               "packing), so they supply no pure error; use a random packing for replicates");
     out.screening.codedFactors = names;
     out.screening.analysis["design"] = pb;
 
