@@ -87,15 +87,29 @@ double studyErrorPercent(const std::string& id) {
     return -1.0;
 }
 
-std::vector<CalibrationTarget> measuredTargets(const Study& study, const std::vector<std::string>& specs,
-                                               const CalibrationWorkflowOptions& options, Feedback& feedback) {
-    std::vector<CalibrationTarget> out;
-    if (specs.empty()) return out;
+namespace {
+
+StudyAnalysisResult curveAnalysis(const Study& study, Feedback& feedback) {
     StudyAnalysisOptions ao;
     ao.analyseImages = false;  // calibration needs curve features only
     NullFeedback quiet;
-    const StudyAnalysisResult analysis = analyseStudy(study, ao, quiet);
+    StudyAnalysisResult analysis = analyseStudy(study, ao, quiet);
     feedback.throwIfCancelled();
+    return analysis;
+}
+
+}  // namespace
+
+std::vector<CalibrationTarget> measuredTargets(const Study& study, const std::vector<std::string>& specs,
+                                               const CalibrationWorkflowOptions& options, Feedback& feedback) {
+    if (specs.empty()) return {};
+    return measuredTargets(study, curveAnalysis(study, feedback), specs, options);
+}
+
+std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAnalysisResult& analysis,
+                                               const std::vector<std::string>& specs,
+                                               const CalibrationWorkflowOptions& options) {
+    std::vector<CalibrationTarget> out;
     for (const auto& spec : specs) {
         const auto dot = spec.find('.');
         if (dot == std::string::npos) throw Error("target '" + spec + "': expected <test>.<feature>, e.g. bending.peak_force_N");
@@ -153,10 +167,11 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
                                          const fitting::SimulatorFactory& factory,
                                          const CalibrationWorkflowOptions& options, Feedback& feedback) {
     CalibrationWorkflowResult r;
-    r.targets = measuredTargets(study, options.targets, options, feedback);
+    const StudyAnalysisResult analysis = curveAnalysis(study, feedback);  // once for all targets
+    r.targets = measuredTargets(study, analysis, options.targets, options);
     CalibrationWorkflowOptions heldOptions = options;
     heldOptions.extentOverrun = options.validationOverrun;
-    r.heldOut = measuredTargets(study, options.holdout, heldOptions, feedback);
+    r.heldOut = measuredTargets(study, analysis, options.holdout, heldOptions);
     fitting::RunPoolOptions po;
     po.jobs = options.jobs;
     po.cacheFolder = study.folder / "calibration" / "cache";
@@ -182,7 +197,7 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
                                                                                             : ".displacement_at_peak_mm");
             if (std::find(specs.begin(), specs.end(), spec) == specs.end()) specs.push_back(spec);
         }
-        r.strengthTargets = measuredTargets(study, specs, options, feedback);
+        r.strengthTargets = measuredTargets(study, analysis, specs, options);
         p.strengthTargets = r.strengthTargets;
     }
     const double calEnd = options.crossValidate ? 0.6 : 0.9;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Feedback.h"
+#include "app/workflow/StudyAnalysis.h"
 #include "core/Study.h"
 #include "fitting/calibration/Calibration.h"
 #include "fitting/calibration/Validation.h"
@@ -70,6 +71,11 @@ std::pair<double, std::string> modelRadius(const Study& study, const Calibration
 std::vector<fitting::CalibrationTarget> measuredTargets(const Study& study, const std::vector<std::string>& specs,
                                                         const CalibrationWorkflowOptions& options,
                                                         Feedback& feedback);
+
+// The same from a curve analysis already made (the workflow analyses once).
+std::vector<fitting::CalibrationTarget> measuredTargets(const Study& study, const StudyAnalysisResult& analysis,
+                                                        const std::vector<std::string>& specs,
+                                                        const CalibrationWorkflowOptions& options);
 
 CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulator,
                                          const fitting::SimulatorFactory& factory,
