@@ -20,6 +20,15 @@
 using namespace petiolab;
 using namespace petiolab::sim;
 
+namespace {
+// The machine's 1-minute load average, printed beside every timing (a timing
+// on a loaded machine says little without it).
+double loadAverage() {
+    double l[1] = {0.0};
+    return getloadavg(l, 1) == 1 ? l[0] : -1.0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
     const int threads = argc > 1 ? std::max(1, std::atoi(argv[1])) : availableThreads();
     std::vector<std::string> presets;
@@ -54,6 +63,9 @@ int main(int argc, char** argv) {
                     r.diagnostics.at("steps"), r.speedup, r.test.features.at("peak_force_N"),
                     r.test.quasiStatic ? "yes" : "no", r.diagnostics.at("kinetic_to_external_work_ratio"),
                     r.diagnostics.at("end_force_imbalance_ratio"), r.wall_s, cpu, threads);
+        if (name == "default")
+            std::printf("target default bending of a 70 mm petiole under 10 s wall: %s (wall %.2f s, CPU %.2f s, "
+                        "load average %.2f)\n", r.wall_s < 10.0 ? "MET" : "NOT MET", r.wall_s, cpu, loadAverage());
     }
     return 0;
 }

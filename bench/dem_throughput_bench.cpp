@@ -202,12 +202,21 @@ int main(int argc, char** argv) {
     const int threads = argc > 1 ? std::max(1, std::atoi(argv[1])) : availableThreads();
     const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
     std::printf("PetioLab DEM throughput, %d thread(s)%s\n", threads, quick ? " (quick)" : "");
-    std::printf("(figures measured on whatever else the machine is running: under load, compare ratios, not rates)\n");
+    double load[1] = {0.0};
+    std::printf("(figures measured on whatever else the machine is running: under load, compare ratios, not rates; "
+                "load average now %.2f)\n", getloadavg(load, 1) == 1 ? load[0] : -1.0);
     const fs::path yadeDir = fs::temp_directory_path() / "petiolab_bench_yade";
     fs::create_directories(yadeDir);
     const Rate beam1 = bondedPetiole(2000, 1, quick ? 200 : 2000, yadeDir / "beam.txt");
     if (threads > 1) bondedPetiole(2000, threads, quick ? 200 : 2000);
-    bondedPetiole(20000, threads, quick ? 20 : 200);
+    // Threads: the same 20k petiole on one thread and on all of them.
+    const Rate p20one = bondedPetiole(20000, 1, quick ? 20 : 200);
+    if (threads > 1) {
+        const Rate p20all = bondedPetiole(20000, threads, quick ? 20 : 200);
+        const double gain = p20all.particleSteps / p20one.particleSteps;
+        std::printf("speed-up of %d threads over 1 on the 20k bonded petiole: %.2f  target > 1.2 (threads help): %s\n",
+                    threads, gain, gain > 1.2 ? "MET" : "NOT MET");
+    }
     Rate big;
     if (!quick) big = bondedPetiole(200000, threads, 20);
     const Packing32k pk = makePacking();

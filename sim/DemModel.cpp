@@ -13,7 +13,8 @@ ResolutionPreset resolutionPreset(const std::string& name) {
     // loaded machine): the 8 mm three-point bending of a 70 mm petiole at the study's
     // 5 mm/s is loaded in 27 ms (speed-up 60, about 2.5 first-mode periods), which the
     // solver's own check finds quasi-static and which gives the peak force of a run at
-    // half that speed within 1 %; coarse ~2 s CPU, default ~8 s CPU on one thread.
+    // half that speed within 1 %; coarse ~1.3 s CPU, default ~5.2 s CPU on one thread
+    // (after the step-loop rework; ~2.5 and ~7.7 s before).
     if (name == "coarse") return {"coarse", 2.0e-3, PackingKind::HexagonalClosePacked, 0.027, 0.7, 1.0, 4.0};
     if (name == "default" || name.empty()) return {"default", 1.5e-3, PackingKind::HexagonalClosePacked, 0.027, 0.7, 1.0, 4.0};
     if (name == "fine") return {"fine", 1.0e-3, PackingKind::HexagonalClosePacked, 0.040, 0.7, 1.0, 4.0};
