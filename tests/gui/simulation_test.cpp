@@ -25,9 +25,11 @@
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTimer>
+#include <opencv2/imgproc.hpp>
 #include <qcustomplot.h>
 
 #include "GuiTestStudy.h"
+#include "app/gui/ImagesPage.h"
 #include "app/gui/JobDock.h"
 #include "app/gui/JobManager.h"
 #include "app/gui/MainWindow.h"
@@ -256,6 +258,69 @@ private slots:
                                  .arg(page.liveFramesShown());
         qInfo("%s", qPrintable(info));
         QVERIFY2(ticks >= 5 && maxGap < 500, qPrintable(info));
+    }
+
+    void sectionOfTheImagesPageBecomesTheSpecimen() {
+        // A half annulus (outer 480 px = 4.8 mm, inner 280 px = 2.8 mm) at 10 µm/px:
+        // the Images page's outline, offered to the Simulation page, must enclose
+        // the analytic area π (R² − r²) / 2 = 23.876 mm² (shoelace formula on the
+        // polygon the run gets; within 2 %: pixel outline, at most 512 vertices).
+        cv::Mat img(900, 1200, CV_8U, cv::Scalar(30));
+        cv::ellipse(img, cv::Point(600, 650), cv::Size(480, 480), 0, 180, 360, cv::Scalar(200), cv::FILLED);
+        cv::ellipse(img, cv::Point(600, 650), cv::Size(280, 280), 0, 180, 360, cv::Scalar(30), cv::FILLED);
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        QVERIFY(!page.hasSection());
+        w->imagesPage()->analyseImage(img, imaging::PixelScale::fromMicrometres(10.0), "half-annulus");
+        QVERIFY(w->jobs().waitForAll(60000));
+        QVERIFY2(page.hasSection(), qPrintable(w->imagesPage()->findChild<QLabel*>("imageStatus")->text()));
+        QCOMPARE(page.specimenCombo()->count(), 2);
+        page.specimenCombo()->setCurrentIndex(1);
+        const SimulationPage::Inputs in = page.inputs();
+        const auto& poly = in.geometry.sectionPolygon_m;
+        QVERIFY(poly.size() >= 3 && poly.size() <= 512);
+        QCOMPARE(in.geometry.radius_m, 0.0);
+        double twiceArea = 0, cy = 0, cz = 0;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const auto& [y0, z0] = poly[i];
+            const auto& [y1, z1] = poly[(i + 1) % poly.size()];
+            const double cross = y0 * z1 - y1 * z0;
+            twiceArea += cross;
+            cy += (y0 + y1) * cross;
+            cz += (z0 + z1) * cross;
+        }
+        const double area_mm2 = std::abs(twiceArea) / 2 * 1e6;
+        const double expected = M_PI * (4.8 * 4.8 - 2.8 * 2.8) / 2;
+        QVERIFY2(std::abs(area_mm2 - expected) < 0.02 * expected, qPrintable(QString::number(area_mm2)));
+        // Centred on its centroid (the solver's section frame): centroid ≈ 0 (≪ 1 mm).
+        QVERIFY(std::abs(cy / (3 * twiceArea)) < 0.05e-3 && std::abs(cz / (3 * twiceArea)) < 0.05e-3);
+        QVERIFY(QString::fromStdString(in.geometry.radiusKind).contains("half-annulus"));
+        // And a run on it: a short coarse tension of the U section, the same
+        // as runDemTest given that polygon directly.
+        page.testCombo()->setCurrentIndex(1);
+        page.lengthSpin()->setValue(20.0);
+        page.endSpin()->setValue(0.2);
+        page.qualityCombo()->setCurrentText("coarse");
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page));
+        QVERIFY2(page.result() != nullptr, qPrintable(page.statusLabel()->text()));
+        SpecimenGeometry g;
+        g.length_m = 20e-3;
+        g.sectionPolygon_m = poly;
+        SimulationProtocol p;
+        p.kind = TestKind::Tension;
+        p.rateSi = 0.05 * 1e-3;
+        p.endDisplacement = 0.2 * 1e-3;
+        sim::DemRunSettings st;
+        st.preset = "coarse";
+        NullFeedback fb;
+        const sim::DemRunReport direct = sim::runDemTest(sim::loadPreset("study-calibrated"), g, p, st, fb);
+        QCOMPARE(page.result()->report.info.particles, direct.info.particles);
+        QVERIFY(page.result()->report.test.curve.y == direct.test.curve.y);
+        // A new study withdraws it.
+        w->simulationPage()->setSectionFrom(nullptr);
+        QVERIFY(!page.hasSection());
+        QCOMPARE(page.specimenCombo()->count(), 1);
     }
 
     void overlayAndPngAfterAFinishedRun() {
