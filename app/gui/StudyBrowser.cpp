@@ -3,6 +3,7 @@
 #include <QTreeWidget>
 
 #include "app/gui/StudyDocument.h"
+#include "app/report/CalibrationResults.h"
 
 namespace petiolab::app {
 
@@ -57,7 +58,8 @@ void StudyBrowser::rebuild() {
     for (const auto& t : s.tests)
         leaf(tests, "test", t.id, QString::fromStdString(toString(t.kind) + ", " + t.specimenId));
     const bool sims = s.results.is_object() && s.results.contains("simulations");
-    const bool cals = s.results.is_object() && s.results.contains("calibration");
+    // `petiolab calibrate` and the Calibration page write <study>/calibration/.
+    const bool cals = (s.results.is_object() && s.results.contains("calibration")) || calibrationFolderOf(s).has_value();
     auto* simulations = group(tr("Simulations"), sims ? static_cast<int>(s.results["simulations"].size()) : 0);
     leaf(simulations, "simulation", tr("Simulation page").toStdString(), QString());
     auto* calibrations = group(tr("Calibrations"), cals ? 1 : 0);
