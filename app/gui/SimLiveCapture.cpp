@@ -80,6 +80,8 @@ SimLiveFrame SimLiveCapture::capture(const sim::DemWorld& world, const Curve& cu
 void SimLiveCapture::post(SimLiveFrame frame) {
     std::lock_guard lock(mutex_);
     mailbox_ = std::move(frame);
+    // receiver_ outlives every post: SimulationPage's destructor cancels its
+    // run and waits for it before the page goes.
     if (pending_ || receiver_.isNull()) return;
     pending_ = true;
     ++posted_;
