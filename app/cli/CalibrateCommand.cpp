@@ -107,7 +107,8 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<CalibrateOptions>();
     CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate the bonded-particle model on a study and validate it");
     cmd->add_option("study", o->study, "Study folder")->required();
-    cmd->add_option("--targets", o->targets, "Calibration targets <test>.<feature>, comma separated");
+    cmd->add_option("--targets", o->targets,
+                    "Calibration targets <test>.<feature>[:weight], comma separated (several: joint calibration)");
     cmd->add_option("--factors", o->factors, "Factor names (default: the five bond factors)");
     cmd->add_option("--ranges", o->ranges, "Factor ranges name:low:high,... in SI");
     cmd->add_option("--holdout", o->holdout, "Held-out tests (kinds or <test>.<feature>)");

@@ -110,12 +110,29 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
                                                const std::vector<std::string>& specs,
                                                const CalibrationWorkflowOptions& options) {
     std::vector<CalibrationTarget> out;
-    for (const auto& spec : specs) {
+    for (const auto& fullSpec : specs) {
+        // "<test>.<feature>" or "<test>.<feature>:<weight>" (joint calibration).
+        std::string spec = fullSpec;
+        double weight = 1.0;
+        if (const auto colon = spec.find(':'); colon != std::string::npos) {
+            const std::string w = spec.substr(colon + 1);
+            try {
+                std::size_t used = 0;
+                weight = std::stod(w, &used);
+                if (used != w.size()) throw std::invalid_argument(w);
+            } catch (const std::exception&) {
+                throw Error("target '" + fullSpec + "': the weight after ':' must be a number");
+            }
+            if (!(weight > 0.0) || !std::isfinite(weight))
+                throw Error("target '" + fullSpec + "': the weight must be positive");
+            spec = spec.substr(0, colon);
+        }
         const auto dot = spec.find('.');
         if (dot == std::string::npos) throw Error("target '" + spec + "': expected <test>.<feature>, e.g. bending.peak_force_N");
         CalibrationTarget t;
         t.test = spec.substr(0, dot);
         t.feature = spec.substr(dot + 1);
+        t.weight = weight;
         const TestKind kind = parseTestKind(t.test);
         double sum = 0.0;
         int n = 0;
