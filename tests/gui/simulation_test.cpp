@@ -12,6 +12,8 @@
 //    a new run afterwards completes;
 //  - the event loop keeps turning while a simulation runs (longest gap between
 //    20 ms timer ticks under 500 ms: responsiveness, not speed);
+//  - the Images page's section outline of a half annulus encloses the analytic
+//    area π (R² − r²) / 2 (within 2 %) and becomes the run's polygon section;
 //  - the overlay's R_f is DESIGN.md's |F_meas − F_sim| / F_meas × 100 % of the
 //    two peaks, and the page with a finished run is rendered to a PNG.
 #include <QtTest>
