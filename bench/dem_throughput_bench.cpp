@@ -222,8 +222,15 @@ int main(int argc, char** argv) {
     const Packing32k pk = makePacking();
     const double dt = 2e-6;
     const long steps = quick ? 20 : 200;
-    const double ours1 = oursOnPacking(pk, 1, steps, dt);
-    const double lmp1 = lammpsOnPacking(pk, 1, steps, dt);
+    // On a loaded machine a single timing mostly measures the load: ours and the
+    // peer run alternately, three times each, and the best of each is compared.
+    const int reps = quick ? 1 : 3;
+    double ours1 = 0, lmp1 = 0;
+    for (int rep = 0; rep < reps; ++rep) {
+        ours1 = std::max(ours1, oursOnPacking(pk, 1, steps, dt));
+        lmp1 = std::max(lmp1, lammpsOnPacking(pk, 1, steps, dt));
+    }
+    if (reps > 1) std::printf("best of %d: ours %.3g, LAMMPS %.3g particle-steps/s\n", reps, ours1, lmp1);
     if (lmp1 > 0) std::printf("ratio ours/LAMMPS per core (unbonded Hertz): %.2f\n", ours1 / lmp1);
     if (threads > 1) oursOnPacking(pk, threads, steps, dt);
     if (lmp1 > 0)
@@ -241,17 +248,20 @@ int main(int argc, char** argv) {
         const std::string cmd = "cd " + yadeDir.string() + " && PETIOLAB_BEAM=beam.txt PETIOLAB_STEPS=" +
                                 std::to_string(ysteps) + " PETIOLAB_DT=" + dt + " OMP_NUM_THREADS=1 yade -n -x " +
                                 script.string() + " 2>/dev/null | grep '^yade' > yade.txt";
-        double yRate = 0;
-        if (std::system(cmd.c_str()) == 0) {
+        double yRate = 0, oursRate = beam1.particleSteps;
+        for (int rep = 0; rep < reps; ++rep) {  // alternately, best of each (see above)
+            if (rep > 0) oursRate = std::max(oursRate, bondedPetiole(2000, 1, quick ? 200 : 2000).particleSteps);
+            if (std::system(cmd.c_str()) != 0) continue;
             std::ifstream f(yadeDir / "yade.txt");
             std::string line;
             std::getline(f, line);
             std::printf("%s\n", line.c_str());
             const auto at = line.find(" s ");
-            if (at != std::string::npos) yRate = std::atof(line.c_str() + at + 3);
+            if (at != std::string::npos) yRate = std::max(yRate, std::atof(line.c_str() + at + 3));
         }
+        if (reps > 1) std::printf("best of %d: ours %.3g, Yade %.3g particle-steps/s\n", reps, oursRate, yRate);
         if (yRate > 0) {
-            const double ratio = beam1.particleSteps / yRate;
+            const double ratio = oursRate / yRate;
             std::printf("ratio ours/Yade per core (bonded beam, 1 thread each): %.2f  target >= 5: %s\n", ratio,
                         ratio >= 5 ? "MET" : "NOT MET");
         } else {
