@@ -179,6 +179,47 @@ private slots:
                  qPrintable(QString::number(view.displacementMax_mm())));
     }
 
+    void torsionInDegreesAndNewtonMillimetres() {
+        // Right-handed torsion at the study's 360 °/min to 10°: the page's lab
+        // units (° and N·mm) are the solver's SI curve × 180/π and × 1000, and
+        // the run is the one runDemTest gives for 360 °/min = 2π/60 rad/s.
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        smallBending(page);
+        page.testCombo()->setCurrentIndex(2);
+        QCOMPARE(page.speedSpin()->value(), 360.0);
+        QVERIFY(page.speedSpin()->suffix().contains("°/min"));
+        page.endSpin()->setValue(10.0);
+        const auto combos = page.findChildren<QComboBox*>();
+        for (QComboBox* c : combos)
+            if (c->findText("right-handed") >= 0) c->setCurrentIndex(c->findText("right-handed"));
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page));
+        QVERIFY2(page.result() != nullptr, qPrintable(page.statusLabel()->text()));
+        SpecimenGeometry g;
+        g.length_m = 20e-3;
+        g.radius_m = 2e-3;
+        SimulationProtocol p;
+        p.kind = TestKind::Torsion;
+        p.direction = TwistDirection::Right;
+        p.rateSi = 2 * M_PI / 60;
+        p.endDisplacement = 10 * M_PI / 180;
+        sim::DemRunSettings st;
+        st.preset = "coarse";
+        NullFeedback fb;
+        const sim::DemRunReport direct = sim::runDemTest(sim::loadPreset("study-calibrated"), g, p, st, fb);
+        const Curve& c = page.result()->report.test.curve;
+        QCOMPARE(c.y.size(), direct.test.curve.y.size());
+        for (std::size_t i = 0; i < c.y.size(); ++i) QVERIFY(std::abs(c.y[i] - direct.test.curve.y[i]) <= 1e-12 * std::abs(direct.test.curve.y[i]) + 1e-18);
+        // The last sample is at the step that reaches 10° (one step past at most).
+        QCOMPARE(page.shownCurveX().back(), c.x.back() * 180 / M_PI);
+        QVERIFY2(page.shownCurveX().back() >= 10.0 - 1e-9 && page.shownCurveX().back() < 10.1,
+                 qPrintable(QString::number(page.shownCurveX().back(), 'g', 12)));
+        QCOMPARE(page.shownCurveY().back(), c.y.back() * 1e3);
+        QCOMPARE(page.curvePlot()->xAxis->label(), QString("Angle (°)"));
+        QCOMPARE(page.curvePlot()->yAxis->label(), QString("Torque (N·mm)"));
+    }
+
     void cancelIsCleanAndANewRunWorks() {
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
