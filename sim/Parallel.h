@@ -1,8 +1,10 @@
 #pragma once
 // OpenMP pragmas that vanish (without an unknown-pragma warning) when the
-// compiler has no OpenMP. Every parallel loop in sim/ writes only to slots it
-// owns (per pair, per bond, per particle), so no loop has a data race and the
-// sums are formed in a fixed order: results do not depend on the thread count.
+// compiler has no OpenMP. Every parallel loop in sim/ writes only to what it
+// owns: per-particle loops their particle, the force loops the spheres of their
+// slab and its neighbours, slabs of one colour at a time (SlabColouring). No loop
+// has a data race and every sum is formed in a fixed order: results do not
+// depend on the thread count.
 #ifdef _OPENMP
 #include <omp.h>
 #define PETIOLAB_OMP_STR(...) #__VA_ARGS__
