@@ -18,6 +18,7 @@
 #include "app/gui/StudyDocument.h"
 #include "app/gui/TableFill.h"
 #include "app/gui/UndoCommands.h"
+#include "app/report/GroupBoxChart.h"
 #include "app/report/GroupChart.h"
 #include "app/report/ReportTable.h"
 
@@ -48,6 +49,7 @@ CurvesPage::CurvesPage(StudyDocument& doc, QWidget* parent)
       plot_(new QCustomPlot),
       groupPlot_(new QCustomPlot),
       quantity_(new QComboBox),
+      chartStyle_(new QComboBox),
       numbers_(new QLabel),
       tests_(new QTableWidget),
       groups_(new QTableWidget),
@@ -62,6 +64,8 @@ CurvesPage::CurvesPage(StudyDocument& doc, QWidget* parent)
     groups_->setObjectName("groupsTable");
     anova_->setObjectName("anovaTable");
     quantity_->setObjectName("groupQuantity");
+    chartStyle_->setObjectName("groupChartStyle");
+    chartStyle_->addItems({tr("bars (mean ± SD)"), tr("boxes (quartiles, 1.5 IQR whiskers, every test)")});
     numbers_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     numbers_->setWordWrap(true);
     plot_->setInteractions(QCP::iRangeZoom | QCP::iRangeDrag);
@@ -91,7 +95,10 @@ CurvesPage::CurvesPage(StudyDocument& doc, QWidget* parent)
 
     auto* chart = new QWidget;
     auto* chartLayout = new QVBoxLayout(chart);
-    chartLayout->addWidget(quantity_);
+    auto* chartBar = new QHBoxLayout;
+    chartBar->addWidget(quantity_, 1);
+    chartBar->addWidget(chartStyle_);
+    chartLayout->addLayout(chartBar);
     chartLayout->addWidget(groupPlot_, 1);
     tabs_->addTab(tests_, tr("Tests"));
     tabs_->addTab(groups_, tr("Groups"));
@@ -112,6 +119,7 @@ CurvesPage::CurvesPage(StudyDocument& doc, QWidget* parent)
         if (!id.isEmpty() && id.toStdString() != current_) showTest(id.toStdString());
     });
     connect(quantity_, &QComboBox::currentTextChanged, this, [this] { redrawGroupChart(); });
+    connect(chartStyle_, &QComboBox::currentIndexChanged, this, [this] { redrawGroupChart(); });
     connect(plot_, &QCustomPlot::mousePress, this, &CurvesPage::onPress);
     connect(plot_, &QCustomPlot::mouseMove, this, &CurvesPage::onMove);
     connect(plot_, &QCustomPlot::mouseRelease, this, &CurvesPage::onRelease);
@@ -141,8 +149,14 @@ void CurvesPage::refresh() {
         const QString q = quantity_->currentText();
         quantity_->blockSignals(true);
         quantity_->clear();
-        for (const auto& name : groupQuantities(analysis->groups)) quantity_->addItem(QString::fromStdString(name));
-        const int i = quantity_->findText(q.isEmpty() ? "G_MPa" : q);
+        // One entry per quantity and test kind: peak_force_N is both tension's and bending's.
+        std::vector<std::string> entries;
+        for (const auto& g : analysis->groups) {
+            const std::string e = g.quantity + " (" + g.testKind + ")";
+            if (std::find(entries.begin(), entries.end(), e) == entries.end()) entries.push_back(e);
+        }
+        for (const auto& e : entries) quantity_->addItem(QString::fromStdString(e));
+        const int i = quantity_->findText(q.isEmpty() ? "G_MPa (torsion)" : q);
         quantity_->setCurrentIndex(std::max(0, i));
         quantity_->blockSignals(false);
     } else {
@@ -217,7 +231,13 @@ void CurvesPage::redrawGroupChart() {
         groupPlot_->replot();
         return;
     }
-    drawGroupChart(*groupPlot_, analysis->groups, quantity_->currentText().toStdString());
+    // "quantity (kind)" as the combo lists it.
+    const std::string entry = quantity_->currentText().toStdString();
+    const auto open = entry.rfind(" (");
+    const std::string quantity = open == std::string::npos ? entry : entry.substr(0, open);
+    const std::string kind = open == std::string::npos ? "" : entry.substr(open + 2, entry.size() - open - 3);
+    if (chartStyle_->currentIndex() == 1) drawGroupBoxChart(*groupPlot_, *analysis, quantity, kind);
+    else drawGroupChart(*groupPlot_, analysis->groups, quantity, kind);
 }
 
 void CurvesPage::commitWindow(double fromDisplay, double toDisplay) {

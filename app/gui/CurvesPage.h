@@ -34,6 +34,8 @@ public:
 
     QCustomPlot* curvePlot() const { return plot_; }
     QCustomPlot* groupPlot() const { return groupPlot_; }
+    QComboBox* groupQuantityCombo() const { return quantity_; }
+    QComboBox* groupChartStyleCombo() const { return chartStyle_; }
     QTableWidget* testsTable() const { return tests_; }
     QTableWidget* groupsTable() const { return groups_; }
     QTableWidget* anovaTable() const { return anova_; }
@@ -56,7 +58,8 @@ private:
     QListWidget* list_;
     QCustomPlot* plot_;
     QCustomPlot* groupPlot_;
-    QComboBox* quantity_;
+    QComboBox* quantity_;    // "G_MPa (torsion)": a quantity of one test kind
+    QComboBox* chartStyle_;  // bars (mean ± SD) or boxes (quartiles, 1.5 IQR whiskers, points)
     QLabel* numbers_;
     QTableWidget* tests_;
     QTableWidget* groups_;

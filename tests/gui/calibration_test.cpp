@@ -27,6 +27,7 @@
 #include "CalibrationStandIn.h"
 #include "GuiTestStudy.h"
 #include "app/gui/CalibrationPage.h"
+#include "app/gui/CurvesPage.h"
 #include "app/gui/JobManager.h"
 #include "app/gui/MainWindow.h"
 #include "app/gui/StudyDocument.h"
@@ -448,6 +449,33 @@ private slots:
         QCOMPARE(cell(*page->table("validation"), 0, "simulated").toStdString(),
                  g(std::stod(vcsv.rows[0][static_cast<std::size_t>(vcsv.col("simulated"))]), 4));
         QVERIFY(page->overlayPlots().size() >= 2);
+    }
+
+    // The Curves page offers each quantity per test kind, as bars or boxes; a
+    // box per group of the analysis, holding that group's n values.
+    void curvesPageGroupBoxes() {
+        MainWindow* w = window_.get();
+        QElapsedTimer t;
+        t.start();
+        while ((w->document().analysisPending() || !w->document().analysis()) && t.elapsed() < 60000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        const auto analysis = w->document().analysis();
+        QVERIFY(analysis != nullptr);
+        CurvesPage* page = w->curvesPage();
+        QVERIFY(page->groupQuantityCombo()->findText("peak_force_N (tension)") >= 0);
+        QVERIFY(page->groupQuantityCombo()->findText("peak_force_N (bending)") >= 0);
+        page->groupQuantityCombo()->setCurrentText("G_MPa (torsion)");
+        page->groupChartStyleCombo()->setCurrentIndex(1);
+        int boxes = 0, expected = 0;
+        for (int i = 0; i < page->groupPlot()->plottableCount(); ++i)
+            if (auto* b = qobject_cast<QCPStatisticalBox*>(page->groupPlot()->plottable(i))) boxes += b->dataCount();
+        for (const auto& g : analysis->groups) expected += g.quantity == "G_MPa" ? 1 : 0;
+        QVERIFY(expected > 0);
+        QCOMPARE(boxes, expected);
+        w->pages()->setCurrentWidget(page);
+        QTest::qWait(30);
+        QVERIFY(w->grab().save(QString::fromStdString((testRoot() / "curves-box-chart.png").string())));
+        page->groupChartStyleCombo()->setCurrentIndex(0);
     }
 
     // Every tab of the page to PNG, and the report with the calibration to PDF.
