@@ -1,5 +1,7 @@
 #include "app/gui/SimulationPage.h"
 
+#include "app/gui/FormUndo.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -234,6 +236,10 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     split->setStretchFactor(1, 1);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(split);
+
+    // Every parameter edit is undoable (one step per finished edit); the
+    // measured-curve choice is a view setting and lies outside the form.
+    formUndo_ = new FormUndo(formWidget, doc_.undoStack(), tr("Edit simulation parameters"), this);
 
     connect(preset_, &QComboBox::currentIndexChanged, this, &SimulationPage::applyPreset);
     connect(test_, &QComboBox::currentIndexChanged, this, &SimulationPage::testKindChanged);
@@ -499,6 +505,7 @@ void SimulationPage::setSectionFrom(const imaging::SectionResult* r) {
                                .arg(sectionLabel_)
                                .arg(section_.size())
                                .arg(r->geometry.area * 1e6, 0, 'g', 4));
+    if (formUndo_) formUndo_->resync();  // a new section is not a user edit
 }
 
 void SimulationPage::refillMeasured() {

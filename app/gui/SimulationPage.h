@@ -37,6 +37,7 @@ struct SectionResult;
 
 namespace petiolab::app {
 
+class FormUndo;
 class JobManager;
 class SpecimenView;
 class StudyDocument;
@@ -96,6 +97,7 @@ public:
     QCustomPlot* curvePlot() const { return plot_; }
     SpecimenView* specimenView() const { return view_; }
     QComboBox* presetCombo() const { return preset_; }
+    QDoubleSpinBox* normalStiffnessSpin() const { return sn_; }
     QComboBox* testCombo() const { return test_; }
     QComboBox* qualityCombo() const { return quality_; }
     QComboBox* specimenCombo() const { return specimen_; }
@@ -153,6 +155,7 @@ private:
     QPushButton* exportJson_;
     QPushButton* exportVtk_;
     QComboBox* measured_;
+    FormUndo* formUndo_ = nullptr;
     QLabel* similarity_;
     QLabel* status_;
     QCustomPlot* plot_;

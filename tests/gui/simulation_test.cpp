@@ -23,6 +23,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QUndoStack>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -114,6 +115,51 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName("PetioLabTest");
         QCoreApplication::setApplicationName("petiolab-gui-test");
+    }
+
+    // Every parameter edit is one undo step; a preset choice (which fills
+    // the five bond fields) is one step too, and undo restores every field.
+    void parameterEditsAreUndoable() {
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        QUndoStack& undo = w->document().undoStack();
+        undo.clear();
+        const double radius0 = page.radiusSpin()->value();
+        page.radiusSpin()->setValue(radius0 + 0.5);
+        emit page.radiusSpin()->editingFinished();
+        QCoreApplication::processEvents();
+        QCOMPARE(undo.count(), 1);
+        emit page.radiusSpin()->editingFinished();  // nothing changed: no new step
+        QCoreApplication::processEvents();
+        QCOMPARE(undo.count(), 1);
+
+        const int preset0 = page.presetCombo()->currentIndex();
+        const double sn0 = page.normalStiffnessSpin()->value();
+        int other = -1;
+        for (int i = 0; i < page.presetCombo()->count() && other < 0; ++i) {
+            page.presetCombo()->setCurrentIndex(i);
+            if (page.normalStiffnessSpin()->value() != sn0) other = i;
+        }
+        QVERIFY2(other >= 0, "no shipped preset with another normal stiffness");
+        page.presetCombo()->setCurrentIndex(preset0);
+        QCOMPARE(page.normalStiffnessSpin()->value(), sn0);
+        page.presetCombo()->setCurrentIndex(other);
+        emit page.presetCombo()->activated(other);
+        QCoreApplication::processEvents();
+        QCOMPARE(undo.count(), 2);
+        const double snOther = page.normalStiffnessSpin()->value();
+
+        undo.undo();
+        QCOMPARE(page.presetCombo()->currentIndex(), preset0);
+        QCOMPARE(page.normalStiffnessSpin()->value(), sn0);
+        QCOMPARE(page.radiusSpin()->value(), radius0 + 0.5);
+        undo.undo();
+        QCOMPARE(page.radiusSpin()->value(), radius0);
+        undo.redo();
+        undo.redo();
+        QCOMPARE(page.radiusSpin()->value(), radius0 + 0.5);
+        QCOMPARE(page.presetCombo()->currentIndex(), other);
+        QCOMPARE(page.normalStiffnessSpin()->value(), snOther);
     }
 
     void runViaPageGivesTheCliNumbers() {
