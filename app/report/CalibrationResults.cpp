@@ -85,7 +85,9 @@ const CalibrationStageTable* CalibrationResults::stage(const std::string& name) 
 std::vector<std::string> CalibrationResults::targetIds() const {
     std::vector<std::string> ids;
     if (json.contains("targets"))
-        for (const auto& t : json["targets"]) ids.push_back(t.value("id", ""));
+        for (const auto& t : json["targets"])
+            // Strength-stage targets have no screening or CCD surface of their own.
+            if (t.value("stage", "calibration") != "strength") ids.push_back(t.value("id", ""));
     return ids;
 }
 

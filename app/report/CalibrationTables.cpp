@@ -132,23 +132,36 @@ ReportTable steepestPathTable(const CalibrationResults& r) {
 ReportTable optimumTable(const CalibrationResults& r) {
     ReportTable t;
     t.title = "Calibrated parameters";
-    t.headers = {"factor", "calibrated value (SI)", "CCD low", "CCD high", "varied by the CCD"};
+    t.headers = {"factor", "calibrated value (SI)", "set by", "coded -1 (SI)", "coded +1 (SI)"};
     if (!r.json.contains("optimum")) return t;
     const json& values = r.json["optimum"]["values"];
-    std::map<std::string, std::pair<double, double>> ccd;
-    for (const auto& c : r.json.value("ccd_coding", json::array()))
-        ccd[c.value("name", "")] = {c.value("low", 0.0), c.value("high", 0.0)};
+    auto codings = [&](const char* key) {
+        std::map<std::string, std::pair<double, double>> m;
+        for (const auto& c : r.json.value(key, json::array()))
+            m[c.value("name", "")] = {c.value("low", 0.0), c.value("high", 0.0)};
+        return m;
+    };
+    const auto ccd = codings("ccd_coding");
+    // The strength stage (when no bond broke at the CCD optimum) refits the
+    // normal stiffness and both strengths: its values are the final ones.
+    const auto strength = codings("strength_coding");
     // The calibration's factors are the screening design's; the rest of the
     // parameter set is the base preset and is not listed.
     std::vector<std::string> factors;
     if (r.json["screening"].contains("design"))
         for (const auto& f : r.json["screening"]["design"]["factors"]) factors.push_back(f.value("name", ""));
     for (const auto& f : factors) {
-        const auto it = ccd.find(f);
-        t.rows.push_back({f, values.contains(f) ? jsonCell(values[f]) : "–",
-                          it != ccd.end() ? formatNumber(it->second.first) : "–",
-                          it != ccd.end() ? formatNumber(it->second.second) : "–",
-                          it != ccd.end() ? "yes" : "no (held at its mid value)"});
+        std::vector<std::string> row{f, values.contains(f) ? jsonCell(values[f]) : "–"};
+        const auto s = strength.find(f);
+        const auto c = ccd.find(f);
+        if (s != strength.end()) {
+            row.insert(row.end(), {"strength stage", formatNumber(s->second.first), formatNumber(s->second.second)});
+        } else if (c != ccd.end()) {
+            row.insert(row.end(), {"CCD", formatNumber(c->second.first), formatNumber(c->second.second)});
+        } else {
+            row.insert(row.end(), {"held at its screening mid value", "–", "–"});
+        }
+        t.rows.push_back(std::move(row));
     }
     return t;
 }

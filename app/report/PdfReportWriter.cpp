@@ -82,7 +82,11 @@ public:
         // Two figures per row: each gets half the text width.
         const double w = width_ / 2.0 - pt(6);
         const double h = w * b.heightPx / b.widthPx;
-        const double capH = pt(12);
+        // Captions wrap within the figure's width (a long one was cut at both ends).
+        painter_.setFont(QFont("sans", 7));
+        const int capFlags = Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap;
+        const QString caption = QString::fromStdString(b.text);
+        const double capH = painter_.boundingRect(QRectF(0, 0, w, height_), capFlags, caption).height() + pt(3);
         if (rowX_ + w > width_ + pt(1)) flushRow();
         if (y_ + h + capH > height_) {
             flushRow();
@@ -92,8 +96,7 @@ public:
         painter_.drawImage(QRectF(rowX_, y_, w, h), img);
         painter_.setFont(QFont("sans", 7));
         painter_.setPen(QColor(80, 80, 80));
-        painter_.drawText(QRectF(rowX_, y_ + h, w, capH), Qt::AlignHCenter | Qt::AlignTop,
-                          QString::fromStdString(b.text));
+        painter_.drawText(QRectF(rowX_, y_ + h, w, capH), capFlags, caption);
         painter_.setPen(Qt::black);
         rowX_ += w + pt(12);
         rowH_ = std::max(rowH_, h + capH + pt(6));

@@ -291,7 +291,11 @@ json CalibrationWorkflowResult::toJson() const {
     }
     j["cross_validation"] = fitting::toJson(folds);
     json targetsJ = json::array();
-    for (const auto& t : targets) targetsJ.push_back({{"id", t.id()}, {"measured", t.measured}, {"weight", t.weight}});
+    for (const auto& t : targets)
+        targetsJ.push_back({{"id", t.id()}, {"measured", t.measured}, {"weight", t.weight}, {"stage", "calibration"}});
+    if (calibration.strengthsFitted)
+        for (const auto& t : strengthTargets)
+            targetsJ.push_back({{"id", t.id()}, {"measured", t.measured}, {"weight", t.weight}, {"stage", "strength"}});
     j["targets"] = targetsJ;
     j["runs"] = {{"requested", runs.requested}, {"simulated", runs.simulated}, {"cached", runs.cached},
                  {"corrupted", runs.corrupted}};
