@@ -1,6 +1,7 @@
 #include "app/gui/SimulationPage.h"
 
 #include "app/gui/FormUndo.h"
+#include "app/gui/UndoCommands.h"
 
 #include <algorithm>
 #include <cmath>
@@ -473,7 +474,41 @@ void SimulationPage::finish(const std::shared_ptr<FinishedRun>& r) {
     status_->setText(text);
     drawMeasured();
     setButtons();
+    recordInStudy(*r);
     emit runFinished(true);
+}
+
+void SimulationPage::recordInStudy(const FinishedRun& r) {
+    // A finished run becomes part of the study (results.simulations), as an
+    // undoable edit: what was run, with what, and what came out. The curve
+    // and VTK files stay exportable from the page; the record keeps the numbers.
+    if (!doc_.isOpen()) return;
+    const auto& all = doc_.study().results;
+    int n = 1;
+    auto idOf = [](int k) { return "simulation-" + std::to_string(k); };
+    while (all.is_object() && all.contains("simulations") && all["simulations"].contains(idOf(n))) ++n;
+    const auto& in = r.inputs;
+    nlohmann::json rec;
+    rec["test"] = toString(in.protocol.kind);
+    rec["parameter_set"] = in.parameters.name;
+    rec["parameters"] = in.parameters.values;
+    rec["options"] = in.parameters.options;
+    rec["resolution_preset"] = in.settings.preset;
+    rec["seed"] = in.settings.seed;
+    rec["threads"] = in.settings.threads;
+    rec["specimen"] = {{"length_mm", in.geometry.length_m * 1e3},
+                       {"radius_mm", in.geometry.radius_m * 1e3},
+                       {"section_polygon_vertices", in.geometry.sectionPolygon_m.size()},
+                       {"radius_kind", in.geometry.radiusKind}};
+    rec["features"] = r.report.test.features;
+    rec["quasi_static"] = r.report.test.quasiStatic;
+    rec["warnings"] = r.report.test.warnings;
+    rec["particles"] = r.report.info.particles;
+    rec["bonds"] = r.report.info.bonds;
+    rec["broken_bonds"] = r.report.events.size();
+    const std::string id = idOf(n);
+    doc_.undoStack().push(new SetResultEntryCommand(doc_, "simulations", id, std::nullopt, rec,
+                                                    tr("Record %1").arg(QString::fromStdString(id))));
 }
 
 void SimulationPage::setButtons() {

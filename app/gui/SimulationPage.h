@@ -126,6 +126,7 @@ private:
     void refillMeasured();
     void drawMeasured();
     void setButtons();
+    void recordInStudy(const FinishedRun& r);
     void exportDialog(int what);
     TestKind kind() const;
 

@@ -61,6 +61,18 @@ void StudyBrowser::rebuild() {
     // `petiolab calibrate` and the Calibration page write <study>/calibration/.
     const bool cals = (s.results.is_object() && s.results.contains("calibration")) || calibrationFolderOf(s).has_value();
     auto* simulations = group(tr("Simulations"), sims ? static_cast<int>(s.results["simulations"].size()) : 0);
+    if (sims)
+        for (const auto& [id, rec] : s.results["simulations"].items()) {
+            QString details = QString::fromStdString(rec.value("test", std::string()));
+            const auto f = rec.find("features");
+            if (f != rec.end() && f->is_object()) {
+                if (f->contains("peak_force_N"))
+                    details += tr(", peak %1 N").arg((*f)["peak_force_N"].get<double>(), 0, 'g', 4);
+                else if (f->contains("peak_torque_Nmm"))
+                    details += tr(", peak %1 N·mm").arg((*f)["peak_torque_Nmm"].get<double>(), 0, 'g', 4);
+            }
+            leaf(simulations, "simulation", id, details);
+        }
     leaf(simulations, "simulation", tr("Simulation page").toStdString(), QString());
     auto* calibrations = group(tr("Calibrations"), cals ? 1 : 0);
     leaf(calibrations, "calibration", tr("Calibration page").toStdString(), QString());

@@ -145,6 +145,18 @@ void StudyDocument::setTitle(const std::string& title) {
     emit studyChanged();
 }
 
+void StudyDocument::setResultEntry(const std::string& group, const std::string& id,
+                                   const std::optional<nlohmann::json>& value) {
+    if (!study_.results.is_object()) study_.results = nlohmann::json::object();
+    if (value) {
+        study_.results[group][id] = *value;
+    } else if (study_.results.contains(group)) {
+        study_.results[group].erase(id);
+        if (study_.results[group].empty()) study_.results.erase(group);
+    }
+    emit studyChanged();
+}
+
 StudyAnalysisOptions StudyDocument::analysisOptions() const {
     StudyAnalysisOptions o;
     o.windowOverrides = overrides_;

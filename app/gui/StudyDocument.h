@@ -12,6 +12,8 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <nlohmann/json.hpp>
+
 #include "app/report/WindowOverrides.h"
 #include "app/workflow/StudyAnalysis.h"
 #include "core/Study.h"
@@ -55,6 +57,9 @@ public:
     void addTest(const TestRecord& test, bool writeCurveFile);  // writes curves/<file> from test.curve
     void removeTest(const std::string& testId);
     void setTitle(const std::string& title);
+    // One entry of study.results[group] (e.g. a simulation run the page
+    // recorded); nullopt removes it, and the group when it empties.
+    void setResultEntry(const std::string& group, const std::string& id, const std::optional<nlohmann::json>& value);
 
     StudyAnalysisOptions analysisOptions() const;
     // The latest analysis, or nullptr before the first one finishes.

@@ -29,4 +29,11 @@ SetTitleCommand::SetTitleCommand(StudyDocument& doc, std::string before, std::st
 void SetTitleCommand::undo() { doc_.setTitle(before_); }
 void SetTitleCommand::redo() { doc_.setTitle(after_); }
 
+SetResultEntryCommand::SetResultEntryCommand(StudyDocument& doc, std::string group, std::string id, Entry before,
+                                             Entry after, const QString& text)
+    : QUndoCommand(text), doc_(doc), group_(std::move(group)), id_(std::move(id)), before_(std::move(before)),
+      after_(std::move(after)) {}
+void SetResultEntryCommand::undo() { doc_.setResultEntry(group_, id_, before_); }
+void SetResultEntryCommand::redo() { doc_.setResultEntry(group_, id_, after_); }
+
 }  // namespace petiolab::app

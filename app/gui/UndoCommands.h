@@ -7,6 +7,8 @@
 
 #include <QUndoCommand>
 
+#include <nlohmann/json.hpp>
+
 #include "core/TestRecord.h"
 
 namespace petiolab::app {
@@ -49,6 +51,21 @@ public:
 private:
     StudyDocument& doc_;
     std::string before_, after_;
+};
+
+// One entry of study.results[group] added, replaced or removed (nullopt).
+class SetResultEntryCommand : public QUndoCommand {
+public:
+    using Entry = std::optional<nlohmann::json>;
+    SetResultEntryCommand(StudyDocument& doc, std::string group, std::string id, Entry before, Entry after,
+                          const QString& text);
+    void undo() override;
+    void redo() override;
+
+private:
+    StudyDocument& doc_;
+    std::string group_, id_;
+    Entry before_, after_;
 };
 
 }  // namespace petiolab::app

@@ -162,6 +162,37 @@ private slots:
         QCOMPARE(page.normalStiffnessSpin()->value(), snOther);
     }
 
+    // A finished run is recorded in the study (results.simulations) as one
+    // undoable edit, with the run's own features, and listed in the browser.
+    void finishedRunIsRecordedInTheStudy() {
+        const fs::path dir = writeHandStudy("sim-record");  // a copy of its own: the test edits it
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(dir));
+        w->pages()->setCurrentWidget(w->simulationPage());
+        SimulationPage& page = *w->simulationPage();
+        StudyDocument& doc = w->document();
+        QVERIFY(doc.isOpen());
+        QVERIFY(!doc.study().results.contains("simulations"));
+        smallBending(page);
+        doc.undoStack().clear();
+        page.runButton()->click();
+        QVERIFY(waitForRun(page));
+        QVERIFY(page.result() != nullptr);
+        const auto& sims = doc.study().results.at("simulations");
+        QCOMPARE(static_cast<int>(sims.size()), 1);
+        const auto& rec = sims.at("simulation-1");
+        QCOMPARE(rec.at("test").get<std::string>(), std::string("bending"));
+        QCOMPARE(rec.at("features").at("peak_force_N").get<double>(),
+                 page.result()->report.test.features.at("peak_force_N"));
+        QCOMPARE(rec.at("particles").get<int>(), page.result()->report.info.particles);
+        QCOMPARE(doc.undoStack().count(), 1);
+        QVERIFY(doc.isModified());
+        doc.undoStack().undo();
+        QVERIFY(!doc.study().results.contains("simulations"));
+        doc.undoStack().redo();
+        QCOMPARE(static_cast<int>(doc.study().results.at("simulations").size()), 1);
+    }
+
     void runViaPageGivesTheCliNumbers() {
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
