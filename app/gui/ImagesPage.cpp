@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
+#include "app/gui/FormUndo.h"
 #include "app/gui/JobManager.h"
 #include "app/gui/StudyDocument.h"
 #include "app/gui/TableFill.h"
@@ -115,6 +116,9 @@ ImagesPage::ImagesPage(StudyDocument& doc, JobManager& jobs, QWidget* parent)
     sideLayout->addLayout(options);
     sideLayout->addWidget(batch);
     sideLayout->addWidget(status_);
+    // The analysis options are parameters: each finished edit is one undo step
+    // (undo re-runs the analysis with the restored options).
+    new FormUndo(side, doc_.undoStack(), tr("Edit image analysis options"), this);
 
     auto* bottom = new QWidget;
     auto* bottomLayout = new QVBoxLayout(bottom);

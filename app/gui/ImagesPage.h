@@ -44,6 +44,7 @@ public:
     const imaging::SectionResult* result() const { return result_.get(); }
     QTableWidget* resultsTable() const { return table_; }
     QGraphicsView* view() const { return view_; }
+    QComboBox* thresholdCombo() const { return method_; }
     void setLayerVisible(OverlayLayer layer, bool visible);
     imaging::SectionAnalyzerOptions options() const;
 

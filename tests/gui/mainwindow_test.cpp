@@ -4,6 +4,8 @@
 // from the analytic area of a half annulus; "the numbers the CLI prints" are
 // those of analysisToJson(), which `petiolab study analyse --json` prints.
 #include <QtTest>
+#include <QUndoStack>
+#include <QComboBox>
 
 #include <QCheckBox>
 #include <QGraphicsView>
@@ -189,6 +191,25 @@ private slots:
         w->document().undoStack().redo();
         QVERIFY(waitForAnalysis(*w));
         QCOMPARE(modulusOnPage(*w, "T1"), dragged);
+    }
+
+    // The Images page's analysis options are parameters: a changed threshold
+    // method is one undo step, and undo puts the previous method back.
+    void imageAnalysisOptionsAreUndoable() {
+        auto w = makeWindow();
+        QComboBox* method = w->imagesPage()->thresholdCombo();
+        QUndoStack& undo = w->document().undoStack();
+        undo.clear();
+        const int before = method->currentIndex();
+        const int after = before == 0 ? 1 : 0;
+        method->setCurrentIndex(after);
+        emit method->activated(after);
+        QCoreApplication::processEvents();
+        QCOMPARE(undo.count(), 1);
+        undo.undo();
+        QCOMPARE(method->currentIndex(), before);
+        undo.redo();
+        QCOMPARE(method->currentIndex(), after);
     }
 
     void saveReopenComparesEqual() {
