@@ -9,6 +9,8 @@
 // coloured by displacement and the broken bonds (SimLiveCapture posts copies
 // from the worker). A finished run can be exported (curve CSV, summary JSON,
 // VTK series) and overlaid on a measured test of the same kind with R_k, R_f.
+// Parameter edits are undoable (FormUndo), and a finished run is recorded in
+// the study's results.simulations as an undoable edit.
 #include <filesystem>
 #include <memory>
 #include <string>
