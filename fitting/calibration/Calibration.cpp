@@ -30,13 +30,19 @@ std::vector<std::size_t> testRepresentatives(const std::vector<CalibrationTarget
     return reps;
 }
 
-double featureOf(const SimulationResult& r, const CalibrationTarget& t) {
+// The target's feature of a run. A missing one is an error naming what the
+// run does report and why (its warnings, e.g. a curve the lab analysis could
+// not read); with allowMissing (validation) it is NaN instead, so one
+// unreadable held-out curve does not stop a finished calibration.
+double featureOf(const SimulationResult& r, const CalibrationTarget& t, bool allowMissing) {
     const auto it = r.features.find(t.feature);
     if (it == r.features.end()) {
-        std::string known;
+        if (allowMissing) return std::numeric_limits<double>::quiet_NaN();
+        std::string known, why;
         for (const auto& [k, v] : r.features) known += (known.empty() ? "" : ", ") + k;
+        for (const auto& w : r.warnings) why += "; " + w;
         throw Error("target " + t.id() + ": the simulator reports no feature '" + t.feature + "' (it has: " + known +
-                    ")");
+                    ")" + why);
     }
     return it->second;
 }
@@ -47,7 +53,7 @@ CalibrationStage evaluate(RunPool& pool, const ParameterSet& base, const std::ve
                           const std::string& preset, int replicates, std::uint64_t seed, int stageId,
                           const std::vector<std::map<std::string, double>>& points,
                           const std::vector<std::vector<double>>& coded, Feedback& feedback,
-                          std::vector<SimulationResult>* firstReplicate = nullptr) {
+                          std::vector<SimulationResult>* firstReplicate = nullptr, bool allowMissing = false) {
     const auto reps = testRepresentatives(targets);
     std::vector<SimulationRequest> requests;
     for (std::size_t p = 0; p < points.size(); ++p)
@@ -75,7 +81,7 @@ CalibrationStage evaluate(RunPool& pool, const ParameterSet& base, const std::ve
                 const SimulationResult& res = results[k++];
                 if (firstReplicate && r == 0) firstReplicate->push_back(res);
                 for (const auto& t : targets)
-                    if (t.test == targets[ti].test) run.values[t.id()] = featureOf(res, t);
+                    if (t.test == targets[ti].test) run.values[t.id()] = featureOf(res, t, allowMissing);
             }
             run.errorPercent = combinedErrorPercent(targets, run.values);
             stage.runs.push_back(std::move(run));
@@ -264,9 +270,9 @@ std::uint64_t runSeed(std::uint64_t base, int stage, int point, int replicate) {
 
 CalibrationStage runAt(RunPool& pool, const ParameterSet& parameters, const std::vector<CalibrationTarget>& targets,
                        const std::string& preset, int replicates, std::uint64_t seed, int stageId,
-                       Feedback& feedback, std::vector<SimulationResult>* firstReplicateResults) {
+                       Feedback& feedback, std::vector<SimulationResult>* firstReplicateResults, bool allowMissing) {
     return evaluate(pool, parameters, targets, preset, std::max(1, replicates), seed, stageId, {{}}, {}, feedback,
-                    firstReplicateResults);
+                    firstReplicateResults, allowMissing);
 }
 
 CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feedback& feedback) {

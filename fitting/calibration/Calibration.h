@@ -100,6 +100,7 @@ CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feed
 // validation.
 CalibrationStage runAt(RunPool& pool, const ParameterSet& parameters, const std::vector<CalibrationTarget>& targets,
                        const std::string& preset, int replicates, std::uint64_t seed, int stageId,
-                       Feedback& feedback, std::vector<SimulationResult>* firstReplicateResults = nullptr);
+                       Feedback& feedback, std::vector<SimulationResult>* firstReplicateResults = nullptr,
+                       bool allowMissing = false);  // missing features: NaN instead of an error
 
 }  // namespace petiolab::fitting

@@ -50,9 +50,11 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
 SimulationResult LabFeatureSimulator::run(const SimulationRequest& request, Feedback& feedback) {
     SimulationResult r = inner_->run(request, feedback);
     std::string why;
-    if (!addLabFeatures(r, request, &why) && !r.curve.x.empty())
+    if (!addLabFeatures(r, request, &why) && !r.curve.x.empty()) {
         r.warnings.push_back("the lab's curve analysis could not read the simulated curve (" + why +
                              "); the solver's own features are used");
+        feedback.warning(r.warnings.back());
+    }
     return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/Error.h"
@@ -26,7 +27,8 @@ ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const s
     ValidationResult out;
     if (heldOut.empty()) return out;
     const CalibrationStage s =
-        runAt(pool, parameters, heldOut, preset, replicates, seed, kValidationStage, feedback, &out.simulated);
+        runAt(pool, parameters, heldOut, preset, replicates, seed, kValidationStage, feedback, &out.simulated,
+              /*allowMissing=*/true);
     std::map<std::string, double> mean;
     for (const auto& r : s.runs)
         for (const auto& [id, v] : r.values) mean[id] += v / static_cast<double>(s.runs.size());
@@ -45,7 +47,15 @@ ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const s
         row.feature = t.feature;
         row.measured = t.measured;
         row.simulated = mean.at(t.id());
-        row.relativeErrorPercent = relativeErrorPercent(t.measured, row.simulated);
+        if (std::isfinite(row.simulated)) {
+            row.relativeErrorPercent = relativeErrorPercent(t.measured, row.simulated);
+        } else {
+            row.relativeErrorPercent = std::numeric_limits<double>::quiet_NaN();
+            row.note = "the simulated " + t.test + " run gives no " + t.feature;
+            if (curveOf.count(t.test))
+                for (const auto& w : curveOf[t.test]->warnings) row.note += "; " + w;
+            feedback.warning("validation of " + t.id() + ": " + row.note);
+        }
         if (t.measuredCurve && curveOf.count(t.test)) {
             try {
                 // Magnitudes: a left-handed lab torsion runs negative in angle
@@ -66,6 +76,7 @@ nlohmann::json ValidationResult::toJson() const {
         nlohmann::json o = {{"test", r.test}, {"feature", r.feature}, {"measured", r.measured},
                             {"simulated", r.simulated}, {"R_f_percent", r.relativeErrorPercent}};
         o["R_k"] = r.rk ? nlohmann::json(*r.rk) : nlohmann::json(nullptr);
+        if (!r.note.empty()) o["note"] = r.note;
         j.push_back(o);
     }
     return j;

@@ -22,6 +22,7 @@ struct ValidationRow {
     double simulated = 0.0;          // mean over replicates
     double relativeErrorPercent = 0.0;  // R_f
     std::optional<double> rk;        // R_k of the test's curves, when a measured curve is given
+    std::string note;                // why simulated is not a number (NaN), when it is not
 };
 
 struct ValidationResult {

@@ -259,6 +259,11 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     for (const auto& v : r.validation.rows) {
         const std::string id = v.test + "." + v.feature;
         const double se = studyErrorPercent(id);
+        if (!std::isfinite(v.simulated)) {
+            s << "  " << id << ": measured " << fmt(v.measured) << ", simulated n/a (" << v.note << ")";
+            s << (se >= 0 ? "  -> WE DO NOT BEAT THE STUDY on this held-out test\n" : "\n");
+            continue;
+        }
         s << "  " << id << ": measured " << fmt(v.measured) << ", simulated " << fmt(v.simulated) << ", R_f "
           << fmt(v.relativeErrorPercent, 3) << " %";
         if (v.rk) s << ", R_k " << fmt(*v.rk, 3);
@@ -317,8 +322,14 @@ void writeCalibration(const CalibrationWorkflowResult& r, const std::filesystem:
     v << "test,feature,measured,simulated,R_f_percent,R_k,study_R_f_percent\n";
     for (const auto& row : r.validation.rows) {
         const double se = studyErrorPercent(row.test + "." + row.feature);
-        v << row.test << ',' << row.feature << ',' << row.measured << ',' << row.simulated << ','
-          << row.relativeErrorPercent << ',' << (row.rk ? fmt(*row.rk, 6) : "") << ',' << (se >= 0 ? fmt(se) : "")
+        // A held-out feature the simulated curve does not give is left empty.
+        auto num = [](double x) {
+            std::ostringstream o;
+            if (std::isfinite(x)) o << x;
+            return o.str();
+        };
+        v << row.test << ',' << row.feature << ',' << row.measured << ',' << num(row.simulated) << ','
+          << num(row.relativeErrorPercent) << ',' << (row.rk ? fmt(*row.rk, 6) : "") << ',' << (se >= 0 ? fmt(se) : "")
           << '\n';
     }
     writeFileAtomically(folder / "validation.csv", v.str());
