@@ -25,4 +25,13 @@ struct Curve {
     bool empty() const { return x.empty(); }
 };
 
+// The curve with |x| and |y|: a left-handed lab torsion runs negative in angle
+// and torque while the solver reports a positive twist, so the two are
+// compared and shown as magnitudes.
+inline Curve magnitudes(Curve c) {
+    for (double& v : c.x) v = v < 0 ? -v : v;
+    for (double& v : c.y) v = v < 0 ? -v : v;
+    return c;
+}
+
 }  // namespace petiolab

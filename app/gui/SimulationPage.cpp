@@ -70,15 +70,6 @@ void copyAtomically(const std::filesystem::path& from, const std::filesystem::pa
     writeFileAtomically(to, readFile(from));
 }
 
-// A curve in lab units for display; torsion as magnitudes (a right-handed
-// measurement may be recorded negative, the solver's curve is |angle|, torque).
-Curve magnitudes(const Curve& c) {
-    Curve m = c;
-    for (double& v : m.x) v = std::abs(v);
-    for (double& v : m.y) v = std::abs(v);
-    return m;
-}
-
 double peakOf(const Curve& c) {
     double p = 0.0;
     for (double v : c.y) p = std::max(p, std::abs(v));

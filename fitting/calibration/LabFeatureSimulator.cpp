@@ -8,6 +8,22 @@
 
 namespace petiolab::fitting {
 
+std::map<std::string, double> labFeatureValues(const ForceFeatures& t) {
+    const double slope = std::abs(t.stiffness_N_per_m()) * 1e-3;
+    return {{"peak_force_N", std::abs(t.peakForce_N())},
+            {"slope_N_per_mm", slope},
+            {"stiffness_N_per_mm", slope},
+            {"displacement_at_peak_mm", std::abs(t.displacementAtPeak_m()) * 1e3},
+            {"energy_mJ", std::abs(t.workToPeak_J()) * 1e3}};
+}
+
+std::map<std::string, double> labFeatureValues(const TorsionFeatures& t) {
+    return {{"peak_torque_Nmm", std::abs(t.peakTorque_Nm()) * 1e3},
+            {"slope_Nmm_per_rad", std::abs(t.slope_Nm_per_rad()) * 1e3},
+            {"angle_at_peak_deg", std::abs(t.angleAtPeak_rad()) * 180.0 / std::numbers::pi},
+            {"energy_mJ", std::abs(t.curve.workToPeak) * 1e3}};
+}
+
 bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, std::string* why) {
     const Curve& c = result.curve;
     if (c.x.size() < 5 || c.x.size() != c.y.size()) {
@@ -20,10 +36,7 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
     try {
         if (request.protocol.kind == TestKind::Torsion) {
             const TorsionFeatures t = analyseTorsion(c, o);
-            f["peak_torque_Nmm"] = std::abs(t.peakTorque_Nm()) * 1e3;
-            f["slope_Nmm_per_rad"] = std::abs(t.slope_Nm_per_rad()) * 1e3;
-            f["angle_at_peak_deg"] = std::abs(t.angleAtPeak_rad()) * 180.0 / std::numbers::pi;
-            f["energy_mJ"] = std::abs(t.curve.workToPeak) * 1e3;
+            for (const auto& [name, value] : labFeatureValues(t)) f[name] = value;
             const double r = request.specimen.radius_m;
             if (r > 0.0 && request.specimen.sectionPolygon_m.empty()) {
                 const auto g = result.diagnostics.find("gauge_length_mm");
@@ -34,11 +47,7 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
             }
         } else {
             const ForceFeatures t = analyseForce(c, request.protocol.kind, o);
-            f["peak_force_N"] = std::abs(t.peakForce_N());
-            f["slope_N_per_mm"] = std::abs(t.stiffness_N_per_m()) * 1e-3;
-            f["stiffness_N_per_mm"] = f["slope_N_per_mm"];
-            f["displacement_at_peak_mm"] = std::abs(t.displacementAtPeak_m()) * 1e3;
-            f["energy_mJ"] = std::abs(t.workToPeak_J()) * 1e3;
+            for (const auto& [name, value] : labFeatureValues(t)) f[name] = value;
         }
     } catch (const Error& e) {
         if (why) *why = e.message();

@@ -7,10 +7,13 @@
 // feature of the same name. Features the curve analysis does not produce
 // (broken bonds, energies) are kept from the solver; a run whose curve cannot
 // be analysed keeps the solver's features and says why in its warnings.
+#include <map>
 #include <memory>
 #include <string>
 
 #include "core/Simulator.h"
+#include "fitting/curves/ForceFeatures.h"
+#include "fitting/curves/TorsionFeatures.h"
 
 namespace petiolab::fitting {
 
@@ -26,11 +29,16 @@ private:
     Simulator* inner_;
 };
 
-// Adds (or replaces) the lab-analysis features of result.curve, named as the
-// study analysis names them: force tests peak_force_N, slope_N_per_mm,
-// stiffness_N_per_mm, displacement_at_peak_mm, energy_mJ; torsion
-// peak_torque_Nmm, slope_Nmm_per_rad, angle_at_peak_deg, energy_mJ and, for a
-// circular section, G_MPa = slope x gauge length / J with J = pi r^4 / 2 (the
+// The features of one analysed curve under the names a calibration target
+// uses, for the measured and the simulated side alike (magnitudes, lab units
+// in the names): force tests peak_force_N, slope_N_per_mm (= stiffness_N_per_mm),
+// displacement_at_peak_mm, energy_mJ; torsion peak_torque_Nmm,
+// slope_Nmm_per_rad, angle_at_peak_deg, energy_mJ.
+std::map<std::string, double> labFeatureValues(const ForceFeatures& f);
+std::map<std::string, double> labFeatureValues(const TorsionFeatures& f);
+
+// Adds (or replaces) the labFeatureValues of result.curve and, for a torsion
+// of a circular section, G_MPa = slope x gauge length / J with J = pi r^4 / 2 (the
 // gauge length from the solver's diagnostics `gauge_length_mm`, else the
 // specimen length). Returns false (features untouched) when the curve has
 // fewer than 5 points or the analysis throws; `why` then says which.

@@ -14,12 +14,6 @@ namespace {
 
 constexpr int kValidationStage = 5;
 
-Curve magnitudes(Curve c) {
-    for (double& v : c.x) v = std::abs(v);
-    for (double& v : c.y) v = std::abs(v);
-    return c;
-}
-
 }  // namespace
 
 ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const std::vector<CalibrationTarget>& heldOut,

@@ -19,24 +19,16 @@ namespace {
 using nlohmann::json;
 using fitting::CalibrationTarget;
 
-// The measured side of a target, named as fitting::addLabFeatures names the
-// simulated side (the same curve analysis reads both).
+// The measured side of a target, under the names the simulated side gets
+// (fitting::labFeatureValues for both); G_MPa is the study analysis's, with
+// the K it chose for the specimen.
 std::optional<double> featureOf(const TestAnalysis& t, const std::string& feature) {
-    if (t.force) {
-        if (feature == "peak_force_N") return std::abs(t.force->peakForce_N());
-        if (feature == "slope_N_per_mm" || feature == "stiffness_N_per_mm")
-            return std::abs(t.force->stiffness_N_per_m()) * 1e-3;
-        if (feature == "displacement_at_peak_mm") return std::abs(t.force->displacementAtPeak_m()) * 1e3;
-        if (feature == "energy_mJ") return std::abs(t.force->workToPeak_J()) * 1e3;
-    }
-    if (t.torsion) {
-        if (feature == "peak_torque_Nmm") return std::abs(t.torsion->peakTorque_Nm()) * 1e3;
-        if (feature == "slope_Nmm_per_rad") return std::abs(t.torsion->slope_Nm_per_rad()) * 1e3;
-        if (feature == "angle_at_peak_deg") return std::abs(t.torsion->angleAtPeak_rad()) * 180.0 / std::numbers::pi;
-        if (feature == "energy_mJ") return std::abs(t.torsion->curve.workToPeak) * 1e3;
-        if (feature == "G_MPa" && t.G_Pa) return *t.G_Pa * 1e-6;
-    }
-    return std::nullopt;
+    if (feature == "G_MPa") return t.G_Pa ? std::optional<double>(*t.G_Pa * 1e-6) : std::nullopt;
+    const std::map<std::string, double> values = t.force     ? fitting::labFeatureValues(*t.force)
+                                                 : t.torsion ? fitting::labFeatureValues(*t.torsion)
+                                                             : std::map<std::string, double>{};
+    const auto it = values.find(feature);
+    return it == values.end() ? std::nullopt : std::optional<double>(it->second);
 }
 
 // Abscissa at the peak of a test (m or rad), for the simulated test's extent.
