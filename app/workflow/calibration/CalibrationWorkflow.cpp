@@ -65,8 +65,8 @@ std::pair<double, std::string> modelRadius(const Study& study, const Calibration
     if (n == 0) return {3.5e-3, "default 3.5 mm (the study has no section records with U_mm and t_mm)"};
     const double r = std::sqrt(area / n / std::numbers::pi);
     std::ostringstream os;
-    os << "equal-area circle of the mean U x t over " << n << " section records (" << std::setprecision(3)
-       << r * 1e3 << " mm)";
+    // The radius itself is printed beside these words (summary, radius_mm).
+    os << "equal-area circle of the mean U x t over " << n << " section records";
     return {r, os.str()};
 }
 
