@@ -9,6 +9,7 @@
 
 #include "core/Error.h"
 #include "sim/ConstantTorqueRolling.h"
+#include "sim/BondLaneBatch.h"
 #include "sim/HertzMindlinLaw.h"
 #include "sim/ParallelBondLaw.h"
 #include "sim/Parallel.h"
@@ -146,6 +147,26 @@ void DemWorld::rebuildNeighbours() {
     for (std::size_t k = 0; k < bonds_.size(); ++k) {
         bonds_[k].serial = slabs_.adjacent(bonds_[k].i, bonds_[k].j) ? 0 : 1;
         if (bonds_[k].serial) bondTail_.push_back(static_cast<int>(k));
+    }
+    // Each slab's bonds in one run (by lower sphere in the slab's order, then by
+    // upper sphere), so the bond update can take them in chunks (BondLaneBatch).
+    {
+        const auto& start = slabs_.start();
+        const auto& items = slabs_.items();
+        const int slabs = slabs_.slabCount();
+        slabBondStart_.assign(static_cast<std::size_t>(slabs + 1), 0);
+        slabBonds_.clear();
+        slabBonds_.reserve(bonds_.size() - bondTail_.size());
+        for (int sl = 0; sl < slabs; ++sl) {
+            for (int q = start[sl]; q < start[sl + 1]; ++q) {
+                const int i = items[q];
+                for (int r = bondRowStart_[i]; r < bondRowStart_[i + 1]; ++r) {
+                    const int k = bondsSorted_ ? r : bondOrder_[static_cast<std::size_t>(r)];
+                    if (!bonds_[static_cast<std::size_t>(k)].serial) slabBonds_.push_back(k);
+                }
+            }
+            slabBondStart_[static_cast<std::size_t>(sl + 1)] = static_cast<int>(slabBonds_.size());
+        }
     }
     // Spheres near each wall, with the history of those that stay near carried over.
     const double skin = neighbors_.skin();
@@ -307,6 +328,91 @@ inline bool DemWorld::contactPair(const C& contact, const R& rolling, int i, int
     return true;
 }
 
+void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) const {
+    const Particles& p = particles_;
+    lb.count = count;
+    for (int l = 0; l < BondLaneBatch::W; ++l) {  // unused lanes repeat lane 0 (finite numbers, ignored)
+        const Bond& b = bonds_[static_cast<std::size_t>(ks[l < count ? l : 0])];
+        const int i = b.i, j = b.j;
+        for (int a = 0; a < 3; ++a) {
+            lb.xi[a][l] = p.x[i][a];
+            lb.xj[a][l] = p.x[j][a];
+            lb.pi[a][l] = xPrev_[i][a];
+            lb.pj[a][l] = xPrev_[j][a];
+            lb.vi[a][l] = p.v[i][a];
+            lb.vj[a][l] = p.v[j][a];
+            lb.wi[a][l] = p.w[i][a];
+            lb.wj[a][l] = p.w[j][a];
+            lb.shearForce[a][l] = b.shearForce[a];
+            lb.bendMoment[a][l] = b.bendMoment[a];
+            lb.contactShear[a][l] = b.contactShear[a];
+        }
+        lb.ri[l] = p.radius[i];
+        lb.rj[l] = p.radius[j];
+        lb.invMassSum[l] = p.invMass[i] + p.invMass[j];
+        lb.invInertiaSum[l] = p.invInertia[i] + p.invInertia[j];
+        lb.contactAllowed[l] = p.group[i] >= 0 && p.group[i] == p.group[j] ? 0.0 : 1.0;
+        const BondConstants& c = bondConstants_[b.property];
+        lb.kn[l] = c.kn;
+        lb.kt[l] = c.kt;
+        lb.ktw[l] = c.ktw;
+        lb.kb[l] = c.kb;
+        lb.invArea[l] = c.invArea;
+        lb.bendFactor[l] = c.bendFactor;
+        lb.twistFactor[l] = c.twistFactor;
+        lb.normalStrength[l] = c.props.normalStrength_Pa;
+        lb.shearStrength[l] = c.props.shearStrength_Pa;
+        const PairCoefficients& pc = materials_.pair(p.material[i], p.material[j]);
+        lb.youngs[l] = pc.effectiveYoungs_Pa;
+        lb.shear[l] = pc.effectiveShear_Pa;
+        lb.beta[l] = pc.beta;
+        lb.shearRoot[l] = pc.shearToNormalStiffnessRoot;
+        lb.friction[l] = pc.friction;
+        lb.rollingFriction[l] = pc.rollingFriction;
+        lb.intact[l] = b.broken == BondBreakMode::None ? 1.0 : 0.0;
+        lb.normalForce[l] = b.normalForce;
+        lb.twistMoment[l] = b.twistMoment;
+    }
+}
+
+// Writes the lanes' new bond state back and adds their forces in bond order (the
+// order of the one-bond-at-a-time path); a lane flagged needsScalar is done by
+// `scalarBond` instead, in its place in the order. Returns whether a bond broke.
+template <class ScalarBond>
+bool DemWorld::scatterBondLanes(const int* ks, int count, const BondLaneBatch& lb, ScalarBond& scalarBond,
+                                BondPathCounts& counts) {
+    Particles& p = particles_;
+    bool broke = false;
+    for (int l = 0; l < count; ++l) {
+        const int k = ks[l];
+        if (lb.needsScalar[l] != 0.0) {
+            broke |= scalarBond(k);
+            ++counts.scalar;
+            continue;
+        }
+        ++counts.lanes;
+        Bond& b = bonds_[static_cast<std::size_t>(k)];
+        for (int a = 0; a < 3; ++a) {
+            b.shearForce[a] = lb.shearForce[a][l];
+            b.bendMoment[a] = lb.bendMoment[a][l];
+            b.contactShear[a] = lb.contactShear[a][l];
+        }
+        b.normalForce = lb.normalForce[l];
+        b.twistMoment = lb.twistMoment[l];
+        if (lb.broke[l] != 0.0) {
+            b.broken = lb.brokeNormal[l] != 0.0 ? BondBreakMode::Normal : BondBreakMode::Shear;
+            b.justBroke = 1;
+            broke = true;
+        }
+        const Vec3 fj(lb.fj[0][l], lb.fj[1][l], lb.fj[2][l]);
+        p.f[b.i] -= fj;
+        p.f[b.j] += fj;
+        p.t[b.i] += Vec3(lb.ti[0][l], lb.ti[1][l], lb.ti[2][l]);
+        p.t[b.j] += Vec3(lb.tj[0][l], lb.tj[1][l], lb.tj[2][l]);
+    }
+    return broke;
+}
+
 template <class C, class R, class B>
 void DemWorld::interactions() {
     const C& contact = static_cast<const C&>(*contact_);
@@ -359,7 +465,7 @@ void DemWorld::interactions() {
         if (r.justBroke) b.justBroke = 1;
         return r.justBroke;
     };
-    auto doSphere = [&](int i) -> bool {
+    auto doSphere = [&](int i) {
         for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const int j = second[k];
             Vec3 fj = Vec3::Zero(), ti = Vec3::Zero(), tj = Vec3::Zero();
@@ -369,25 +475,58 @@ void DemWorld::interactions() {
             p.t[i] += ti;
             p.t[j] += tj;
         }
+    };
+    // The hot combination runs its bonds through SIMD lanes, a chunk at a time.
+    constexpr bool laneLaws = std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<B, ParallelBondLaw> &&
+                              (std::is_same_v<R, NoRolling> || std::is_same_v<R, ConstantTorqueRolling>);
+    const bool lanes = laneLaws && settings_.laneBonds && !rollingHistory;
+    BondLaneSettings laneSettings;
+    laneSettings.dt = incrementDt_;
+    laneSettings.constantTorqueRolling = std::is_same_v<R, ConstantTorqueRolling>;
+    if constexpr (std::is_same_v<B, ParallelBondLaw>) laneSettings.dampingRatio = bondLaw.dampingRatio();
+    // Per thread: its lanes (scratch) and how its bonds were updated.
+    struct ThreadScratch {
+        BondLaneBatch lanes;
+        BondPathCounts counts;
+    };
+    auto doSlab = [&](int s, ThreadScratch& scratch) -> bool {
+        for (int q = slabs_.start()[s]; q < slabs_.start()[s + 1]; ++q) doSphere(slabs_.items()[q]);
         bool broke = false;
-        for (int s = bondRowStart_[i]; s < bondRowStart_[i + 1]; ++s) {
-            const int k = bondsSorted_ ? s : bondOrder_[static_cast<std::size_t>(s)];
-            if (!bonds_[static_cast<std::size_t>(k)].serial) broke |= doBond(k);
+        const int* ks = slabBonds_.data();
+        const int first = slabBondStart_[static_cast<std::size_t>(s)], last = slabBondStart_[static_cast<std::size_t>(s + 1)];
+        if (lanes) {
+            BondLaneBatch& lb = scratch.lanes;
+            for (int q = first; q < last; q += BondLaneBatch::W) {
+                const int count = std::min(BondLaneBatch::W, last - q);
+                gatherBondLanes(ks + q, count, lb);
+                evaluateBondLanes(lb, laneSettings);
+                broke |= scatterBondLanes(ks + q, count, lb, doBond, scratch.counts);
+            }
+        } else {
+            for (int q = first; q < last; ++q) broke |= doBond(ks[q]);
+            scratch.counts.scalar += last - first;
         }
         return broke;
     };
 
-    const auto& start = slabs_.start();
-    const auto& items = slabs_.items();
     const int slabs = slabs_.slabCount();
     const bool parallelWorth = settings_.threads > 1 && p.size() >= settings_.parallelThreshold && slabs >= 3;
     int broke = 0;
     for (int colour = 0; colour < 3; ++colour) {
-        PETIOLAB_OMP(omp parallel for schedule(dynamic, 1) reduction(| : broke) num_threads(settings_.threads) if(parallelWorth))
-        for (int s = colour; s < slabs; s += 3)
-            for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
+        PETIOLAB_OMP(omp parallel num_threads(settings_.threads) if(parallelWorth))
+        {
+            ThreadScratch scratch;
+            PETIOLAB_OMP(omp for schedule(dynamic, 1) reduction(| : broke))
+            for (int s = colour; s < slabs; s += 3) broke |= doSlab(s, scratch) ? 1 : 0;
+            PETIOLAB_OMP(omp critical(petiolab_bond_counts))
+            {
+                bondPaths_.lanes += scratch.counts.lanes;
+                bondPaths_.scalar += scratch.counts.scalar;
+            }
+        }
     }
     for (int k : bondTail_) broke |= doBond(k) ? 1 : 0;
+    bondPaths_.scalar += static_cast<long>(bondTail_.size());
     anyBroke_ = broke != 0;
 }
 
@@ -585,7 +724,8 @@ std::size_t DemWorld::memoryBytes() const {
     std::size_t bytes = vec(p.x) + vec(p.v) + vec(p.w) + vec(p.f) + vec(p.t) + vec(p.x0) + vec(p.fext) + vec(p.text) +
                         vec(p.radius) + vec(p.mass) + vec(p.invMass) + vec(p.inertia) + vec(p.invInertia) +
                         vec(p.material) + vec(p.group);
-    bytes += vec(bonds_) + vec(bondConstants_) + vec(bondRowStart_) + vec(bondOrder_) + vec(bondTail_) + vec(bondRolling_);
+    bytes += vec(bonds_) + vec(bondConstants_) + vec(bondRowStart_) + vec(bondOrder_) + vec(bondTail_) + vec(bondRolling_) +
+             vec(slabBonds_) + vec(slabBondStart_);
     bytes += vec(xPrev_) + neighbors_.memoryBytes() + slabs_.memoryBytes();
     for (const auto& wc : wallContacts_) bytes += vec(wc.sphere) + vec(wc.history) + vec(wc.force);
     return bytes;

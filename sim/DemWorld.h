@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/Bond.h"
+#include "sim/BondLaneBatch.h"
 #include "sim/BondLaw.h"
 #include "sim/ContactLaw.h"
 #include "sim/KinematicGroup.h"
@@ -43,6 +44,17 @@ struct WorldSettings {
     // Below this many items a loop runs on one thread (fork/join and spinning cost
     // more than they save); the results do not depend on it.
     int parallelThreshold = 4096;
+    // The hot laws (Hertz-Mindlin, no or constant-torque rolling, bonding-v2) update
+    // bonds eight at a time in SIMD lanes (BondLaneBatch). false: one bond at a
+    // time, the reference path the lanes are tested against; same numbers.
+    bool laneBonds = true;
+};
+
+// How many bond updates (bonds x steps) went through the SIMD lanes and how many
+// one at a time (other laws, laneBonds off, long bonds, the lanes' fallback).
+struct BondPathCounts {
+    long lanes = 0;
+    long scalar = 0;
 };
 
 struct EnergyReport {
@@ -90,6 +102,8 @@ public:
     double timeStep() const { return settings_.timeStep_s; }
     const WorldSettings& settings() const { return settings_; }
     void setThreads(int threads);
+    // See WorldSettings::laneBonds.
+    void setLaneBonds(bool on) { settings_.laneBonds = on; }
     // Loops with fewer items run on one thread (see WorldSettings); 0 = always parallel.
     void setParallelThreshold(int items);
 
@@ -104,6 +118,7 @@ public:
     int contactPairCount() const { return neighbors_.pairCount(); }  // unbonded pairs in the neighbour list
     int activeContactCount() const;  // touching pairs, bonded or not
     int intactBondCount() const;
+    const BondPathCounts& bondPathCounts() const { return bondPaths_; }
     const std::vector<BondBreakEvent>& breakEvents() const { return events_; }
     EnergyReport energies() const;
     // The two figures the quasi-static check samples, without the strain sums of energies().
@@ -124,6 +139,10 @@ private:
     void resetForces();
     template <class C, class R, class B>
     void interactions();
+    void gatherBondLanes(const int* bondIds, int count, BondLaneBatch& lanes) const;
+    template <class ScalarBond>
+    bool scatterBondLanes(const int* bondIds, int count, const BondLaneBatch& lanes, ScalarBond& scalarBond,
+                          BondPathCounts& counts);
     void wallForces();
     void finishForces();
     void recordBreaks();
@@ -161,8 +180,10 @@ private:
     std::vector<int> bondRowStart_, bondOrder_;
     bool bondsSorted_ = true;
     std::vector<int> bondTail_;     // bonds whose spheres are labelled > 1 slab apart (run serially)
+    std::vector<int> slabBondStart_, slabBonds_;  // the other bonds, slab by slab (slabBonds_[slabBondStart_[s]..])
     std::vector<Vec3> bondRolling_; // rolling springs of bonded contacts, only for a law that keeps one
     bool anyBroke_ = false;
+    BondPathCounts bondPaths_;
     std::vector<WallContacts> wallContacts_;
     std::vector<Vec3> wallPointAtBuild_;
     std::vector<Vec3> wallReaction_;
