@@ -7,12 +7,25 @@ namespace petiolab::sim {
 
 // Function multi-versioning: one clone per instruction set, chosen by the loader
 // for the machine it runs on (the build itself targets the x86-64 baseline, so
-// the binary runs on any x86-64, and fast on the ones that have AVX2/AVX-512).
+// the binary runs on any x86-64). Only the AVX-512 clone pays (32 vector
+// registers hold a lane's working set; with AVX2's 16 the loop spills heavily
+// and gains ~1.2x, the SSE2 baseline loses), so the world uses the lanes only
+// there (bondLanesPay); the baseline clone serves tests that force the lanes.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define PETIOLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define PETIOLAB_LANE_CLONES __attribute__((target_clones("avx512f", "default")))
+#define PETIOLAB_LANES_NEED_AVX512 1
 #else
 #define PETIOLAB_LANE_CLONES
 #endif
+
+bool bondLanesPay() {
+#ifdef PETIOLAB_LANES_NEED_AVX512
+    static const bool pays = __builtin_cpu_supports("avx512f");
+    return pays;
+#else
+    return false;  // no vector clone built for this compiler or CPU family
+#endif
+}
 
 namespace {
 

@@ -46,6 +46,10 @@ struct alignas(64) BondLaneBatch {
     double invArea[W], bendFactor[W], twistFactor[W], normalStrength[W], shearStrength[W];
     double youngs[W], shear[W], beta[W], shearRoot[W], friction[W], rollingFriction[W];
     double intact[W];            // 1: the bond holds, 0: broken earlier (contact only)
+    // Which bond property set and material pair the lane's constants were copied
+    // from: the gather rewrites them only when they change (a specimen of one
+    // material never does after its first chunk). -1: nothing copied yet.
+    long constantsKey[W] = {-1, -1, -1, -1, -1, -1, -1, -1};
 
     // --- state, updated in place ---
     double normalForce[W], twistMoment[W];
@@ -61,5 +65,8 @@ struct alignas(64) BondLaneBatch {
 };
 
 void evaluateBondLanes(BondLaneBatch& b, const BondLaneSettings& s);
+
+// Whether the lanes are faster than one bond at a time on this CPU (AVX-512).
+bool bondLanesPay();
 
 }  // namespace petiolab::sim

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <type_traits>
 
@@ -109,6 +110,9 @@ void DemWorld::initialize() {
         bondOrder_.shrink_to_fit();
     }
     bondRolling_.assign(rolling_->keepsHistory() ? nb : 0, Vec3::Zero());
+    uniformBonds_ = bondConstants_.size() <= 1 &&
+                    std::adjacent_find(particles_.material.begin(), particles_.material.end(), std::not_equal_to<>()) ==
+                        particles_.material.end();
     xPrev_ = particles_.x;
     wallReaction_.assign(walls_.size(), Vec3::Zero());
     if (wallContacts_.size() != walls_.size()) wallContacts_.assign(walls_.size(), WallContacts{});
@@ -352,6 +356,15 @@ void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) cons
         lb.invMassSum[l] = p.invMass[i] + p.invMass[j];
         lb.invInertiaSum[l] = p.invInertia[i] + p.invInertia[j];
         lb.contactAllowed[l] = p.group[i] >= 0 && p.group[i] == p.group[j] ? 0.0 : 1.0;
+        lb.intact[l] = b.broken == BondBreakMode::None ? 1.0 : 0.0;
+        lb.normalForce[l] = b.normalForce;
+        lb.twistMoment[l] = b.twistMoment;
+        // One property set and one sphere material (the usual specimen): every lane's key is 0.
+        if (uniformBonds_ && lb.constantsKey[l] == 0) continue;
+        const int mi = p.material[i], mj = p.material[j];
+        const long key = uniformBonds_ ? 0 : (static_cast<long>(b.property) * materials_.count() + mi) * materials_.count() + mj;
+        if (lb.constantsKey[l] == key) continue;
+        lb.constantsKey[l] = key;
         const BondConstants& c = bondConstants_[b.property];
         lb.kn[l] = c.kn;
         lb.kt[l] = c.kt;
@@ -362,16 +375,13 @@ void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) cons
         lb.twistFactor[l] = c.twistFactor;
         lb.normalStrength[l] = c.props.normalStrength_Pa;
         lb.shearStrength[l] = c.props.shearStrength_Pa;
-        const PairCoefficients& pc = materials_.pair(p.material[i], p.material[j]);
+        const PairCoefficients& pc = materials_.pair(mi, mj);
         lb.youngs[l] = pc.effectiveYoungs_Pa;
         lb.shear[l] = pc.effectiveShear_Pa;
         lb.beta[l] = pc.beta;
         lb.shearRoot[l] = pc.shearToNormalStiffnessRoot;
         lb.friction[l] = pc.friction;
         lb.rollingFriction[l] = pc.rollingFriction;
-        lb.intact[l] = b.broken == BondBreakMode::None ? 1.0 : 0.0;
-        lb.normalForce[l] = b.normalForce;
-        lb.twistMoment[l] = b.twistMoment;
     }
 }
 
@@ -479,11 +489,16 @@ void DemWorld::interactions() {
     // The hot combination runs its bonds through SIMD lanes, a chunk at a time.
     constexpr bool laneLaws = std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<B, ParallelBondLaw> &&
                               (std::is_same_v<R, NoRolling> || std::is_same_v<R, ConstantTorqueRolling>);
-    const bool lanes = laneLaws && settings_.laneBonds && !rollingHistory;
     BondLaneSettings laneSettings;
     laneSettings.dt = incrementDt_;
     laneSettings.constantTorqueRolling = std::is_same_v<R, ConstantTorqueRolling>;
     if constexpr (std::is_same_v<B, ParallelBondLaw>) laneSettings.dampingRatio = bondLaw.dampingRatio();
+    // GCC 12 does not vectorise the loop with both bond damping and rolling (the
+    // lanes then run one at a time, slower than the reference): Auto skips it.
+    const bool lanesVectorised = !(laneSettings.dampingRatio > 0.0 && laneSettings.constantTorqueRolling);
+    const bool lanes = laneLaws && !rollingHistory &&
+                       (settings_.bondPath == BondPath::Lanes ||
+                        (settings_.bondPath == BondPath::Auto && lanesVectorised && bondLanesPay()));
     // Per thread: its lanes (scratch) and how its bonds were updated.
     struct ThreadScratch {
         BondLaneBatch lanes;

@@ -16,7 +16,9 @@
 // evaluates its own pair's Hertz-Mindlin contact too. Walls keep a short list of
 // the spheres near them (rebuilt with the neighbour list). The laws are called
 // without virtual calls for the registered hot combinations (Hertz-Mindlin with
-// no / constant-torque rolling and bonding-v2). Nothing is allocated in the step
+// no / constant-torque rolling and bonding-v2); for those, each slab's bonds are
+// updated eight at a time in SIMD lanes (BondLaneBatch) where the CPU makes that
+// pay, with the same numbers as one at a time. Nothing is allocated in the step
 // loop except at a neighbour-list rebuild.
 #include <memory>
 #include <vector>
@@ -35,6 +37,8 @@
 
 namespace petiolab::sim {
 
+enum class BondPath { Auto, Lanes, OneAtATime };
+
 struct WorldSettings {
     double timeStep_s = 0.0;        // required, > 0
     Vec3 gravity{0, 0, 0};          // m/s^2
@@ -44,14 +48,18 @@ struct WorldSettings {
     // Below this many items a loop runs on one thread (fork/join and spinning cost
     // more than they save); the results do not depend on it.
     int parallelThreshold = 4096;
-    // The hot laws (Hertz-Mindlin, no or constant-torque rolling, bonding-v2) update
-    // bonds eight at a time in SIMD lanes (BondLaneBatch). false: one bond at a
-    // time, the reference path the lanes are tested against; same numbers.
-    bool laneBonds = true;
+    // How the hot laws (Hertz-Mindlin, no or constant-torque rolling, bonding-v2)
+    // update bonds: eight at a time in SIMD lanes (BondLaneBatch) or one at a time
+    // (the reference path the lanes are tested against). Both give the same
+    // numbers bit for bit, so Auto picks the faster for the CPU: lanes where it has
+    // AVX-512 (measured 2.5x faster), else one at a time (AVX2 lanes gain ~1.2x,
+    // baseline SSE2 lanes lose).
+    BondPath bondPath = BondPath::Auto;
 };
 
 // How many bond updates (bonds x steps) went through the SIMD lanes and how many
-// one at a time (other laws, laneBonds off, long bonds, the lanes' fallback).
+// one at a time (other laws, the one-at-a-time path chosen, bonds longer than a
+// slab, the lanes' fallback for large spins).
 struct BondPathCounts {
     long lanes = 0;
     long scalar = 0;
@@ -102,8 +110,8 @@ public:
     double timeStep() const { return settings_.timeStep_s; }
     const WorldSettings& settings() const { return settings_; }
     void setThreads(int threads);
-    // See WorldSettings::laneBonds.
-    void setLaneBonds(bool on) { settings_.laneBonds = on; }
+    // See WorldSettings::bondPath.
+    void setBondPath(BondPath path) { settings_.bondPath = path; }
     // Loops with fewer items run on one thread (see WorldSettings); 0 = always parallel.
     void setParallelThreshold(int items);
 
@@ -183,6 +191,7 @@ private:
     std::vector<int> slabBondStart_, slabBonds_;  // the other bonds, slab by slab (slabBonds_[slabBondStart_[s]..])
     std::vector<Vec3> bondRolling_; // rolling springs of bonded contacts, only for a law that keeps one
     bool anyBroke_ = false;
+    bool uniformBonds_ = false;  // one bond property set, one sphere material: lanes' constants never change
     BondPathCounts bondPaths_;
     std::vector<WallContacts> wallContacts_;
     std::vector<Vec3> wallPointAtBuild_;

@@ -44,7 +44,7 @@ Trajectory runWith(bool lanes, const Variant& var) {
     po.seed = 5;
     DemModel dm = buildDemModel(m, g, po, 1.0, 1);
     DemWorld& w = *dm.world;
-    w.setLaneBonds(lanes);
+    w.setBondPath(lanes ? BondPath::Lanes : BondPath::OneAtATime);
     std::mt19937_64 rng(11);
     std::normal_distribution<double> n01(0.0, 0.2);
     for (auto& v : w.particles().v) v = {n01(rng), n01(rng), n01(rng)};
