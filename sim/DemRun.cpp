@@ -42,6 +42,7 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     vo.endDisplacement =
         protocol.endDisplacement > 0 ? protocol.endDisplacement : VirtualTestOptions::defaultEndDisplacement(protocol.kind);
     vo.curvePoints = s.curvePoints;
+    vo.rampFraction = s.rampFraction;
     if (s.fixtures == "mesh") vo.meshFixtures = true;
     else if (!s.fixtures.empty() && s.fixtures != "analytic")
         throw Error("unknown fixtures '" + s.fixtures + "' (known: analytic, mesh)");

@@ -26,6 +26,7 @@ struct DemRunSettings {
     std::filesystem::path outDir;    // empty = write nothing
     long vtkEvery = 0;               // steps between VTK frames; 0 = no VTK
     int curvePoints = 500;
+    double rampFraction = 0.05;      // the loading speed's start-up ramp (VirtualTestOptions::rampFraction)
     // Live view: called after every curve sample, on the running thread. Not part
     // of a run's identity (the calibration cache ignores it).
     SampleCallback onSample;

@@ -22,7 +22,8 @@ public:
     explicit DemSimulator(DemRunSettings defaults) : defaults_(std::move(defaults)) {}
     SimulationResult run(const SimulationRequest& request, Feedback& feedback) override;
     // Part of every cached run's key: bump it whenever a change alters the numbers
-    // of a run, even in the last bits (1.2: bonds after each slab's contacts, in lanes).
+    // of a run, even in the last bits (1.2: bonds after each slab's contacts, in lanes;
+    // the loading speed ramps up over the first 5 % of the loading).
     std::string version() const override { return "petiolab-dem 1.2 (hertz-mindlin + bonding-v2)"; }
     // The report of the run that finished last (on any thread); a copy.
     DemRunReport lastReport() const;

@@ -34,8 +34,20 @@ VirtualTest::VirtualTest(DemWorld& world, const SpecimenInfo& info, VirtualTestO
     simSpeed_ = o_.labRate * o_.speedup;
     if (o_.kind == TestKind::Bending) setUpBending();
     else setUpClamps();
+    if (!(o_.rampFraction >= 0.0 && o_.rampFraction < 1.0)) throw Error("the speed ramp must be a fraction in [0, 1)");
     const double dt = world_.timeStep();
-    steps_ = std::max<long>(10, static_cast<long>(std::ceil(o_.endDisplacement / simSpeed_ / dt)));
+    const double loadingTime = o_.endDisplacement / simSpeed_;
+    rampTime_s_ = o_.rampFraction * loadingTime;
+    // The ramp covers half the distance it would at full speed: add that half.
+    steps_ = std::max<long>(10, static_cast<long>(std::ceil((loadingTime + 0.5 * rampTime_s_) / dt)));
+}
+
+void VirtualTest::setLoadingSpeed(double speed) {
+    switch (o_.kind) {
+        case TestKind::Tension: world_.group(moving_).velocity = {speed, 0, 0}; break;
+        case TestKind::Torsion: world_.group(moving_).angularSpeed = sign_ * speed; break;
+        case TestKind::Bending: world_.wall(indenter_).velocity = {0, 0, -speed}; break;
+    }
 }
 
 void VirtualTest::setUpClamps() {
@@ -176,7 +188,12 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     int frame = 0;
     if (frames && frameEvery > 0) frames(world_, frame++);
     feedback.setProgress(0.0);
+    const double dt = world_.timeStep();
     for (long s = 1; s <= steps_; ++s) {
+        // Speed over this step, at its mid time (the half-cosine ramp, then constant).
+        const double tMid = (static_cast<double>(s) - 0.5) * dt;
+        const double ramp = tMid < rampTime_s_ ? 0.5 * (1.0 - std::cos(std::numbers::pi * tMid / rampTime_s_)) : 1.0;
+        setLoadingSpeed(ramp * simSpeed_);
         world_.step();
         if (s % every == 0 || s == steps_) sample();
         if (frames && frameEvery > 0 && s % frameEvery == 0) frames(world_, frame++);
@@ -227,6 +244,7 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     r.diagnostics["loading_speed_sim"] = simSpeed_;
     r.diagnostics["loading_speed_lab"] = o_.labRate;
     r.diagnostics["speedup"] = o_.speedup;
+    r.diagnostics["speed_ramp_s"] = rampTime_s_;
     r.quasiStatic = kin <= o_.maxKineticRatio && imbalance <= o_.maxImbalance;
     if (!r.quasiStatic) {
         char buf[256];

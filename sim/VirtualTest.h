@@ -37,6 +37,11 @@ struct VirtualTestOptions {
     bool meshFixtures = false;
     int meshSegments = 64;
     int curvePoints = 500;
+    // The clamp (or indenter) starts from rest and reaches the loading speed over
+    // this fraction of the loading time, along a half cosine (no jump in speed, so
+    // no stress wave from an impulsive start); the run is lengthened by half the
+    // ramp so it still reaches endDisplacement. 0 = start at full speed.
+    double rampFraction = 0.05;
     // Quasi-static thresholds: warn above these.
     double maxKineticRatio = 0.05;
     double maxImbalance = 0.10;
@@ -73,11 +78,13 @@ private:
     void setUpClamps();
     void setUpBending();
     double measure(double& partner) const;  // the curve's y and the other end's reaction
+    void setLoadingSpeed(double speed);     // of the moving clamp or the indenter (sim units)
 
     DemWorld& world_;
     SpecimenInfo info_;
     VirtualTestOptions o_;
     double simSpeed_ = 0.0;
+    double rampTime_s_ = 0.0;
     long steps_ = 0;
     int moving_ = -1, fixed_ = -1;        // clamp groups
     int indenter_ = -1, support1_ = -1, support2_ = -1;  // walls

@@ -11,9 +11,15 @@
 //    same run at a 3x lower speed-up.
 //  - Determinism: identical inputs give identical outputs; the force sums are formed
 //    in a fixed order, so 1 and 2 threads must agree bit for bit.
+//  - Speed ramp: a half-cosine ramp v(t) = v (1 - cos(pi t / t_r)) / 2 covers
+//    v t_r / 2 by t_r (its integral), so a run lengthened by t_r / 2 still reaches the
+//    end angle; and an impulsive start loads the clamp at once with the wave
+//    impedance torque (Kolsky, Stress Waves in Solids, ch. 3: T = rho c_s J omega),
+//    which a gradual start avoids.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/Error.h"
@@ -34,7 +40,7 @@ ParameterSet studyParameters() {
 }
 
 DemRunReport runSmall(TestKind kind, double radius, double length, double speedup, int threads = 1,
-                      const std::string& packing = "sc", double end = 0.0) {
+                      const std::string& packing = "sc", double end = 0.0, double ramp = 0.05) {
     SpecimenGeometry g;
     g.length_m = length;
     g.radius_m = radius;
@@ -49,6 +55,7 @@ DemRunReport runSmall(TestKind kind, double radius, double length, double speedu
     s.speedup = speedup;
     s.threads = threads;
     s.curvePoints = 100;
+    s.rampFraction = ramp;
     NullFeedback fb;
     return runDemTest(studyParameters(), g, p, s, fb);
 }
@@ -215,4 +222,34 @@ TEST(VirtualTest, LiveSampleCallbackSeesTheCurveGrowToTheFinalOne) {
     EXPECT_TRUE(growsByOne);
     EXPECT_EQ(calls, r.test.curve.y.size());
     EXPECT_EQ(lastY, r.test.curve.y);
+}
+
+TEST(VirtualTests, SpeedRampReachesTheEndAngleAndRemovesTheImpulsiveStart) {
+    const double end = 20.0 * std::numbers::pi / 180.0;
+    const DemRunReport ramped = runSmall(TestKind::Torsion, 2.5e-3, 0.030, 20000, 1, "sc", end, 0.10);
+    const DemRunReport jump = runSmall(TestKind::Torsion, 2.5e-3, 0.030, 20000, 1, "sc", end, 0.0);
+    const Curve& a = ramped.test.curve;
+    const Curve& b = jump.test.curve;
+    ASSERT_GT(a.x.size(), 20u);
+    // The end angle is reached within one step's turn (the half-cosine covers half its time).
+    auto turnPerStep = [&](const DemRunReport& r) {
+        const auto& d = r.test.diagnostics;
+        return end / (d.at("steps") - 0.5 * d.at("speed_ramp_s") / d.at("time_step_s"));
+    };
+    EXPECT_NEAR(a.x.back(), end, 1.5 * turnPerStep(ramped));
+    EXPECT_NEAR(b.x.back(), end, 1.5 * turnPerStep(jump));
+    EXPECT_GT(ramped.test.diagnostics.at("speed_ramp_s"), 0.0);
+    // Early on (the first 2 % of the angle) the impulsive start carries the
+    // impedance torque; the ramped start only a small part of it.
+    auto meanEarly = [&](const Curve& c) {
+        double sum = 0;
+        int n = 0;
+        for (std::size_t i = 1; i < c.x.size() && c.x[i] <= 0.02 * end; ++i, ++n) sum += std::abs(c.y[i]);
+        return n > 0 ? sum / n : 0.0;
+    };
+    const double early = meanEarly(a), earlyJump = meanEarly(b);
+    std::printf("torsion torque over the first 2 %% of the angle: %.3g N mm ramped, %.3g N mm impulsive\n", early * 1e3,
+                earlyJump * 1e3);
+    EXPECT_GT(earlyJump, 0.0);
+    EXPECT_LT(early, 0.5 * earlyJump);
 }
