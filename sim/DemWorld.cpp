@@ -10,6 +10,7 @@
 #include "core/Error.h"
 #include "sim/ConstantTorqueRolling.h"
 #include "sim/HertzMindlinLaw.h"
+#include "sim/HertzPairBatch.h"
 #include "sim/ParallelBondLaw.h"
 #include "sim/Parallel.h"
 
@@ -359,6 +360,14 @@ void DemWorld::interactions() {
         if (r.justBroke) b.justBroke = 1;
         return r.justBroke;
     };
+    auto bondsOf = [&](int i) -> bool {
+        bool broke = false;
+        for (int s = bondRowStart_[i]; s < bondRowStart_[i + 1]; ++s) {
+            const int k = bondsSorted_ ? s : bondOrder_[static_cast<std::size_t>(s)];
+            if (!bonds_[static_cast<std::size_t>(k)].serial) broke |= doBond(k);
+        }
+        return broke;
+    };
     auto doSphere = [&](int i) -> bool {
         for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const int j = second[k];
@@ -369,23 +378,101 @@ void DemWorld::interactions() {
             p.t[i] += ti;
             p.t[j] += tj;
         }
-        bool broke = false;
-        for (int s = bondRowStart_[i]; s < bondRowStart_[i + 1]; ++s) {
-            const int k = bondsSorted_ ? s : bondOrder_[static_cast<std::size_t>(s)];
-            if (!bonds_[static_cast<std::size_t>(k)].serial) broke |= doBond(k);
-        }
-        return broke;
+        return bondsOf(i);
     };
 
     const auto& start = slabs_.start();
     const auto& items = slabs_.items();
+    // One neighbour pair into lane l of a batch (what contactPair reads).
+    auto gatherHertzLane = [&](HertzPairBatch& b, int l, int i, int j, const ContactHistory& h) {
+        for (int c = 0; c < 3; ++c) {
+            b.xi[c][l] = p.x[i][c];
+            b.xj[c][l] = p.x[j][c];
+            b.vi[c][l] = p.v[i][c];
+            b.vj[c][l] = p.v[j][c];
+            b.wi[c][l] = p.w[i][c];
+            b.wj[c][l] = p.w[j][c];
+            b.spring[c][l] = h.shear[c];
+        }
+        b.ri[l] = p.radius[i];
+        b.rj[l] = p.radius[j];
+        b.imi[l] = p.invMass[i];
+        b.imj[l] = p.invMass[j];
+        const PairCoefficients& coef = materials_.pair(p.material[i], p.material[j]);
+        b.youngs[l] = coef.effectiveYoungs_Pa;
+        b.shear[l] = coef.effectiveShear_Pa;
+        b.beta[l] = coef.beta;
+        b.shearRoot[l] = coef.shearToNormalStiffnessRoot;
+        b.friction[l] = coef.friction;
+        b.sameClamp[l] = p.group[i] >= 0 && p.group[i] == p.group[j] ? 1.0 : 0.0;
+    };
+    // The hot combination (Hertz-Mindlin, no rolling law): a slab's neighbour pairs
+    // are evaluated in SIMD batches (HertzPairBatch) and scattered in their own
+    // order, each sphere's bonds after its pairs, exactly as doSphere does one by one.
+    auto doSlabBatched = [&](int slab) -> bool {
+        HertzPairBatch b;
+        int laneSphere[HertzPairBatch::kLanes], lanePartner[HertzPairBatch::kLanes], lanePair[HertzPairBatch::kLanes];
+        constexpr int kMarks = 64;
+        int markSphere[kMarks], markLane[kMarks];  // bonds of markSphere[m] run before lane markLane[m] is scattered
+        int lanes = 0, marks = 0;
+        bool broke = false;
+        auto flush = [&] {
+            if (lanes > 0) {
+                // Pad to whole vectors with copies of the last pair (results ignored).
+                const int padded = std::min(HertzPairBatch::kLanes, (lanes + 7) & ~7);
+                for (int l = lanes; l < padded; ++l) copyHertzLane(b, lanes - 1, l);
+                computeHertzPairs(b, padded, incrementDt_);
+            }
+            int m = 0;
+            for (int l = 0; l < lanes; ++l) {
+                for (; m < marks && markLane[m] <= l; ++m) broke |= bondsOf(markSphere[m]);
+                const int k = lanePair[l];
+                ContactHistory& h = hist[static_cast<std::size_t>(k)];
+                h.shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+                if (b.touching[l] == 0.0) continue;
+                const int i = laneSphere[l], j = lanePartner[l];
+                const Vec3 fj(b.fj[0][l], b.fj[1][l], b.fj[2][l]);
+                p.f[i] -= fj;
+                p.f[j] += fj;
+                p.t[i] += Vec3(b.ti[0][l], b.ti[1][l], b.ti[2][l]);
+                p.t[j] += Vec3(b.tj[0][l], b.tj[1][l], b.tj[2][l]);
+            }
+            for (; m < marks; ++m) broke |= bondsOf(markSphere[m]);
+            lanes = marks = 0;
+        };
+        for (int q = start[slab]; q < start[slab + 1]; ++q) {
+            const int i = items[q];
+            for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+                if (lanes == HertzPairBatch::kLanes) flush();
+                const int j = second[k];
+                gatherHertzLane(b, lanes, i, j, hist[static_cast<std::size_t>(k)]);
+                laneSphere[lanes] = i;
+                lanePartner[lanes] = j;
+                lanePair[lanes] = k;
+                ++lanes;
+            }
+            if (bondRowStart_[i] < bondRowStart_[i + 1]) {
+                if (marks == kMarks) flush();
+                markSphere[marks] = i;
+                markLane[marks] = lanes;
+                ++marks;
+            }
+        }
+        flush();
+        return broke;
+    };
     const int slabs = slabs_.slabCount();
     const bool parallelWorth = settings_.threads > 1 && p.size() >= settings_.parallelThreshold && slabs >= 3;
     int broke = 0;
     for (int colour = 0; colour < 3; ++colour) {
         PETIOLAB_OMP(omp parallel for schedule(dynamic, 1) reduction(| : broke) num_threads(settings_.threads) if(parallelWorth))
-        for (int s = colour; s < slabs; s += 3)
-            for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
+        for (int s = colour; s < slabs; s += 3) {
+            if constexpr (std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<R, NoRolling>) {
+                broke |= doSlabBatched(s) ? 1 : 0;
+            } else {
+                for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
+            }
+        }
     }
     for (int k : bondTail_) broke |= doBond(k) ? 1 : 0;
     anyBroke_ = broke != 0;
