@@ -169,11 +169,18 @@ void DemWorld::rebuildNeighbours() {
     }
 }
 
-bool DemWorld::needsRebuild() const {
+bool DemWorld::needsRebuild(bool freeSpheresChecked, bool freeSphereMoved) const {
     const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
     for (std::size_t w = 0; w < walls_.size(); ++w)
         if ((walls_[w].point - wallPointAtBuild_[w]).squaredNorm() > limit2) return true;
-    return neighbors_.needsRebuild(particles_);
+    if (!freeSpheresChecked) return neighbors_.needsRebuild(particles_);
+    // step() tested the free spheres in its drift pass; the clamps' spheres moved since.
+    if (freeSphereMoved) return true;
+    const auto& xb = neighbors_.positionsAtBuild();
+    for (const auto& g : groups_)
+        for (int m : g.members)
+            if ((particles_.x[m] - xb[static_cast<std::size_t>(m)]).squaredNorm() > limit2) return true;
+    return false;
 }
 
 void DemWorld::applyKinematics(double dt) {
@@ -202,23 +209,34 @@ void DemWorld::step() {
     Particles& p = particles_;
     const bool parallelWorth = n >= settings_.parallelThreshold;
     const Vec3 g = settings_.gravity;
+    // Only bonds read the previous positions, and gravity may be off: a run
+    // without them moves less memory per step (the same numbers either way).
+    const bool keepPrevious = !bonds_.empty();
+    const bool gravity = g != Vec3::Zero();
+    // The neighbour list's displacement test, fused into the drift (one pass over x).
+    const auto& xBuild = neighbors_.positionsAtBuild();
+    const bool fuseCheck = static_cast<int>(xBuild.size()) == n;
+    const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+    int moved = 0;
     // Half kick and drift; the force arrays are read for the last time here, so
     // they are reset to the external loads in the same pass.
-    PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
+    PETIOLAB_OMP(omp parallel for schedule(static) reduction(max : moved) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
-        xPrev_[i] = p.x[i];
+        if (keepPrevious) xPrev_[i] = p.x[i];
         if (p.group[i] < 0) {
             p.v[i] += (0.5 * dt * p.invMass[i]) * p.f[i];
             p.w[i] += (0.5 * dt * p.invInertia[i]) * p.t[i];
             p.x[i] += dt * p.v[i];
+            if (fuseCheck && (p.x[i] - xBuild[static_cast<std::size_t>(i)]).squaredNorm() > limit2) moved = 1;
         }
-        p.f[i] = p.mass[i] * g + p.fext[i];
+        if (gravity) p.f[i] = p.mass[i] * g + p.fext[i];
+        else p.f[i] = p.fext[i];
         p.t[i] = p.text[i];
     }
     applyKinematics(dt);
     time_ += dt;
     ++steps_;
-    if (needsRebuild()) rebuildNeighbours();
+    if (needsRebuild(fuseCheck, moved != 0)) rebuildNeighbours();
     computeForces();
     PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
@@ -383,73 +401,124 @@ void DemWorld::interactions() {
 
     const auto& start = slabs_.start();
     const auto& items = slabs_.items();
-    // One neighbour pair into lane l of a batch (what contactPair reads).
-    auto gatherHertzLane = [&](HertzPairBatch& b, int l, int i, int j, const ContactHistory& h) {
-        for (int c = 0; c < 3; ++c) {
-            b.xi[c][l] = p.x[i][c];
-            b.xj[c][l] = p.x[j][c];
-            b.vi[c][l] = p.v[i][c];
-            b.vj[c][l] = p.v[j][c];
-            b.wi[c][l] = p.w[i][c];
-            b.wj[c][l] = p.w[j][c];
-            b.spring[c][l] = h.shear[c];
-        }
-        b.ri[l] = p.radius[i];
-        b.rj[l] = p.radius[j];
-        b.imi[l] = p.invMass[i];
-        b.imj[l] = p.invMass[j];
-        const PairCoefficients& coef = materials_.pair(p.material[i], p.material[j]);
-        b.youngs[l] = coef.effectiveYoungs_Pa;
-        b.shear[l] = coef.effectiveShear_Pa;
-        b.beta[l] = coef.beta;
-        b.shearRoot[l] = coef.shearToNormalStiffnessRoot;
-        b.friction[l] = coef.friction;
-        b.sameClamp[l] = p.group[i] >= 0 && p.group[i] == p.group[j] ? 1.0 : 0.0;
-    };
     // The hot combination (Hertz-Mindlin, no rolling law): a slab's neighbour pairs
     // are evaluated in SIMD batches (HertzPairBatch) and scattered in their own
     // order, each sphere's bonds after its pairs, exactly as doSphere does one by one.
+    const int materialCount = materials_.count();
+    const PairCoefficients* pairTable = &materials_.pair(0, 0);
     auto doSlabBatched = [&](int slab) -> bool {
+        constexpr int kLanes = HertzPairBatch::kLanes;
         HertzPairBatch b;
-        int laneSphere[HertzPairBatch::kLanes], lanePartner[HertzPairBatch::kLanes], lanePair[HertzPairBatch::kLanes];
+        int laneSphere[kLanes], lanePartner[kLanes], lanePair[kLanes];
+        int laneCoef[kLanes];  // which material pair a lane's coefficients hold (most runs: one for all)
+        std::fill(laneCoef, laneCoef + kLanes, -1);
         constexpr int kMarks = 64;
         int markSphere[kMarks], markLane[kMarks];  // bonds of markSphere[m] run before lane markLane[m] is scattered
         int lanes = 0, marks = 0;
         bool broke = false;
+        // Raw pointers, loaded once: through the lambdas' captured references the
+        // compiler would reload every vector's data pointer at every lane.
+        const Vec3* const X = p.x.data();
+        const Vec3* const V = p.v.data();
+        const Vec3* const W = p.w.data();
+        Vec3* const F = p.f.data();
+        Vec3* const T = p.t.data();
+        const double* const radius = p.radius.data();
+        const double* const invMass = p.invMass.data();
+        const int* const material = p.material.data();
+        const int* const group = p.group.data();
+        ContactHistory* const H = hist.data();
+        const int* const rows = rowStart.data();
+        const int* const partners = second.data();
         auto flush = [&] {
             if (lanes > 0) {
                 // Pad to whole vectors with copies of the last pair (results ignored).
-                const int padded = std::min(HertzPairBatch::kLanes, (lanes + 7) & ~7);
-                for (int l = lanes; l < padded; ++l) copyHertzLane(b, lanes - 1, l);
+                const int padded = std::min(kLanes, (lanes + 7) & ~7);
+                for (int l = lanes; l < padded; ++l) {
+                    copyHertzLane(b, lanes - 1, l);
+                    laneCoef[l] = laneCoef[lanes - 1];
+                }
                 computeHertzPairs(b, padded, incrementDt_);
             }
+            // Sphere i's force and torque stay in registers over its run of lanes
+            // (its partners j > i are other spheres): the same sums in the same order.
+            int cur = -1;
+            Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+            auto leave = [&] {
+                if (cur < 0) return;
+                F[cur] = fi;
+                T[cur] = ti;
+                cur = -1;
+            };
             int m = 0;
             for (int l = 0; l < lanes; ++l) {
-                for (; m < marks && markLane[m] <= l; ++m) broke |= bondsOf(markSphere[m]);
-                const int k = lanePair[l];
-                ContactHistory& h = hist[static_cast<std::size_t>(k)];
-                h.shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+                for (; m < marks && markLane[m] <= l; ++m) {
+                    leave();
+                    broke |= bondsOf(markSphere[m]);
+                }
+                H[lanePair[l]].shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
                 if (b.touching[l] == 0.0) continue;
                 const int i = laneSphere[l], j = lanePartner[l];
+                if (i != cur) {
+                    leave();
+                    cur = i;
+                    fi = F[i];
+                    ti = T[i];
+                }
                 const Vec3 fj(b.fj[0][l], b.fj[1][l], b.fj[2][l]);
-                p.f[i] -= fj;
-                p.f[j] += fj;
-                p.t[i] += Vec3(b.ti[0][l], b.ti[1][l], b.ti[2][l]);
-                p.t[j] += Vec3(b.tj[0][l], b.tj[1][l], b.tj[2][l]);
+                fi -= fj;
+                F[j] += fj;
+                ti += Vec3(b.ti[0][l], b.ti[1][l], b.ti[2][l]);
+                T[j] += Vec3(b.tj[0][l], b.tj[1][l], b.tj[2][l]);
             }
+            leave();
             for (; m < marks; ++m) broke |= bondsOf(markSphere[m]);
             lanes = marks = 0;
         };
         for (int q = start[slab]; q < start[slab + 1]; ++q) {
             const int i = items[q];
-            for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-                if (lanes == HertzPairBatch::kLanes) flush();
-                const int j = second[k];
-                gatherHertzLane(b, lanes, i, j, hist[static_cast<std::size_t>(k)]);
-                laneSphere[lanes] = i;
-                lanePartner[lanes] = j;
-                lanePair[lanes] = k;
-                ++lanes;
+            const int kEnd = rows[i + 1];
+            if (rows[i] < kEnd) {
+                // What contactPair reads of sphere i, once for its row.
+                const Vec3 xi = X[i], vi = V[i], wi = W[i];
+                const double ri = radius[i], imi = invMass[i];
+                const int coefRow = material[i] * materialCount, gi = group[i];
+                for (int k = rows[i]; k < kEnd; ++k) {
+                    if (lanes == kLanes) flush();
+                    const int j = partners[k];
+                    const int l = lanes++;
+                    const Vec3& sh = H[k].shear;
+                    const Vec3& xj = X[j];
+                    const Vec3& vj = V[j];
+                    const Vec3& wj = W[j];
+                    for (int c = 0; c < 3; ++c) {
+                        b.xi[c][l] = xi[c];
+                        b.xj[c][l] = xj[c];
+                        b.vi[c][l] = vi[c];
+                        b.vj[c][l] = vj[c];
+                        b.wi[c][l] = wi[c];
+                        b.wj[c][l] = wj[c];
+                        b.spring[c][l] = sh[c];
+                    }
+                    b.ri[l] = ri;
+                    b.rj[l] = radius[j];
+                    b.imi[l] = imi;
+                    b.imj[l] = invMass[j];
+                    b.sameClamp[l] = gi >= 0 && gi == group[j] ? 1.0 : 0.0;
+                    const int coef = coefRow + material[j];
+                    if (laneCoef[l] != coef) {
+                        const PairCoefficients& pc = pairTable[coef];
+                        b.youngs[l] = pc.effectiveYoungs_Pa;
+                        b.shear[l] = pc.effectiveShear_Pa;
+                        b.beta[l] = pc.beta;
+                        b.shearRoot[l] = pc.shearToNormalStiffnessRoot;
+                        b.friction[l] = pc.friction;
+                        laneCoef[l] = coef;
+                    }
+                    laneSphere[l] = i;
+                    lanePartner[l] = j;
+                    lanePair[l] = k;
+                }
             }
             if (bondRowStart_[i] < bondRowStart_[i + 1]) {
                 if (marks == kMarks) flush();

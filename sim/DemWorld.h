@@ -119,7 +119,9 @@ private:
         std::vector<Vec3> force;  // on the sphere, this step
     };
     void rebuildNeighbours();
-    bool needsRebuild() const;
+    // Whether anything moved skin/2 since the last build; step() passes whether it
+    // already tested the free spheres in its drift pass, and the answer.
+    bool needsRebuild(bool freeSpheresChecked, bool freeSphereMoved) const;
     void computeForces();
     void resetForces();
     template <class C, class R, class B>
