@@ -405,11 +405,20 @@ void DemWorld::interactions() {
     // are evaluated in SIMD batches (HertzPairBatch) and scattered in their own
     // order, each sphere's bonds after its pairs, exactly as doSphere does one by one.
     const int materialCount = materials_.count();
+    const bool oneMaterial = materialCount == 1, anyGroups = !groups_.empty();
+    static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) % sizeof(double) == 0);
+    HertzPairSources sources;
+    sources.x = p.x.data()->data();
+    sources.v = p.v.data()->data();
+    sources.w = p.w.data()->data();
+    sources.radius = p.radius.data();
+    sources.invMass = p.invMass.data();
+    sources.spring = hist.empty() ? nullptr : hist.data()->shear.data();
+    sources.springStride = static_cast<int>(sizeof(ContactHistory) / sizeof(double));
     const PairCoefficients* pairTable = &materials_.pair(0, 0);
     auto doSlabBatched = [&](int slab) -> bool {
         constexpr int kLanes = HertzPairBatch::kLanes;
         HertzPairBatch b;
-        int laneSphere[kLanes], lanePartner[kLanes], lanePair[kLanes];
         int laneCoef[kLanes];  // which material pair a lane's coefficients hold (most runs: one for all)
         std::fill(laneCoef, laneCoef + kLanes, -1);
         constexpr int kMarks = 64;
@@ -418,13 +427,8 @@ void DemWorld::interactions() {
         bool broke = false;
         // Raw pointers, loaded once: through the lambdas' captured references the
         // compiler would reload every vector's data pointer at every lane.
-        const Vec3* const X = p.x.data();
-        const Vec3* const V = p.v.data();
-        const Vec3* const W = p.w.data();
         Vec3* const F = p.f.data();
         Vec3* const T = p.t.data();
-        const double* const radius = p.radius.data();
-        const double* const invMass = p.invMass.data();
         const int* const material = p.material.data();
         const int* const group = p.group.data();
         ContactHistory* const H = hist.data();
@@ -438,7 +442,7 @@ void DemWorld::interactions() {
                     copyHertzLane(b, lanes - 1, l);
                     laneCoef[l] = laneCoef[lanes - 1];
                 }
-                computeHertzPairs(b, padded, incrementDt_);
+                computeHertzPairs(sources, b, padded, incrementDt_);
             }
             // Sphere i's force and torque stay in registers over its run of lanes
             // (its partners j > i are other spheres): the same sums in the same order.
@@ -456,9 +460,9 @@ void DemWorld::interactions() {
                     leave();
                     broke |= bondsOf(markSphere[m]);
                 }
-                H[lanePair[l]].shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+                H[b.pair[l]].shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
                 if (b.touching[l] == 0.0) continue;
-                const int i = laneSphere[l], j = lanePartner[l];
+                const int i = b.i[l], j = b.j[l];
                 if (i != cur) {
                     leave();
                     cur = i;
@@ -479,33 +483,18 @@ void DemWorld::interactions() {
             const int i = items[q];
             const int kEnd = rows[i + 1];
             if (rows[i] < kEnd) {
-                // What contactPair reads of sphere i, once for its row.
-                const Vec3 xi = X[i], vi = V[i], wi = W[i];
-                const double ri = radius[i], imi = invMass[i];
-                const int coefRow = material[i] * materialCount, gi = group[i];
+                // One material and no clamps (a packing): no material or group reads at all.
+                const int coefRow = oneMaterial ? 0 : material[i] * materialCount;
+                const int gi = anyGroups ? group[i] : -1;
                 for (int k = rows[i]; k < kEnd; ++k) {
                     if (lanes == kLanes) flush();
                     const int j = partners[k];
                     const int l = lanes++;
-                    const Vec3& sh = H[k].shear;
-                    const Vec3& xj = X[j];
-                    const Vec3& vj = V[j];
-                    const Vec3& wj = W[j];
-                    for (int c = 0; c < 3; ++c) {
-                        b.xi[c][l] = xi[c];
-                        b.xj[c][l] = xj[c];
-                        b.vi[c][l] = vi[c];
-                        b.vj[c][l] = vj[c];
-                        b.wi[c][l] = wi[c];
-                        b.wj[c][l] = wj[c];
-                        b.spring[c][l] = sh[c];
-                    }
-                    b.ri[l] = ri;
-                    b.rj[l] = radius[j];
-                    b.imi[l] = imi;
-                    b.imj[l] = invMass[j];
+                    b.i[l] = i;
+                    b.j[l] = j;
+                    b.pair[l] = k;
                     b.sameClamp[l] = gi >= 0 && gi == group[j] ? 1.0 : 0.0;
-                    const int coef = coefRow + material[j];
+                    const int coef = oneMaterial ? 0 : coefRow + material[j];
                     if (laneCoef[l] != coef) {
                         const PairCoefficients& pc = pairTable[coef];
                         b.youngs[l] = pc.effectiveYoungs_Pa;
@@ -515,9 +504,6 @@ void DemWorld::interactions() {
                         b.friction[l] = pc.friction;
                         laneCoef[l] = coef;
                     }
-                    laneSphere[l] = i;
-                    lanePartner[l] = j;
-                    lanePair[l] = k;
                 }
             }
             if (bondRowStart_[i] < bondRowStart_[i + 1]) {

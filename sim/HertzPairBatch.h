@@ -1,7 +1,7 @@
 #pragma once
 // A batch of unbonded sphere-sphere Hertz-Mindlin contacts (no rolling law),
-// evaluated lane by lane in SIMD: the world gathers up to kLanes neighbour pairs
-// into these structure-of-arrays slots, computeHertzPairs() evaluates them all,
+// evaluated lane by lane in SIMD: the world lists up to kLanes neighbour pairs
+// (sphere indices, coefficients), computeHertzPairs() gathers and evaluates them all,
 // and the world scatters the forces in the pairs' own order, so every sphere
 // still sums its contributions in the same fixed order as one pair at a time.
 //
@@ -14,39 +14,37 @@
 // instruction set the dispatcher picks (tests/sim/hertz_pair_batch_test.cpp).
 namespace petiolab::sim {
 
+// The arrays a batch reads its spheres and springs from (Vec3 arrays seen as
+// three doubles per entry; the springs every `springStride` doubles).
+struct HertzPairSources {
+    const double* x = nullptr;        // positions (m)
+    const double* v = nullptr;        // velocities (m/s)
+    const double* w = nullptr;        // angular velocities (rad/s)
+    const double* radius = nullptr;   // (m)
+    const double* invMass = nullptr;  // (1/kg), 0 = immovable
+    const double* spring = nullptr;   // tangential springs (ContactHistory::shear) of the pairs
+    int springStride = 0;
+};
+
 struct HertzPairBatch {
     static constexpr int kLanes = 32;
-    // Inputs, per lane: the two spheres (i the lower index, the normal from i to j).
-    alignas(64) double xi[3][kLanes], xj[3][kLanes];  // positions (m)
-    alignas(64) double vi[3][kLanes], vj[3][kLanes];  // velocities (m/s)
-    alignas(64) double wi[3][kLanes], wj[3][kLanes];  // angular velocities (rad/s)
-    alignas(64) double ri[kLanes], rj[kLanes];        // radii (m)
-    alignas(64) double imi[kLanes], imj[kLanes];      // inverse masses (1/kg), 0 = immovable
+    // Inputs, per lane: the two spheres (i the lower index, the normal from i to j) and the pair's slot.
+    alignas(64) int i[kLanes], j[kLanes], pair[kLanes];
     // The pair's material coefficients (PairCoefficients).
     alignas(64) double youngs[kLanes], shear[kLanes], beta[kLanes], shearRoot[kLanes], friction[kLanes];
     alignas(64) double sameClamp[kLanes];             // 1: both in one kinematic group (no contact)
-    // In and out: the tangential spring (ContactHistory::shear), zero once apart.
+    // Outputs: the updated spring (zero once apart), the force on j (the force on i
+    // is its opposite) and the torques on i and j.
     alignas(64) double spring[3][kLanes];
-    // Outputs: the force on j (the force on i is its opposite) and the torques on i and j.
     alignas(64) double fj[3][kLanes], ti[3][kLanes], tj[3][kLanes];
     alignas(64) double touching[kLanes];              // 1: in contact (outputs valid), 0: apart
 };
 
 // Copies lane `from`'s inputs to lane `to` (padding a batch to whole vectors).
 inline void copyHertzLane(HertzPairBatch& b, int from, int to) {
-    for (int c = 0; c < 3; ++c) {
-        b.xi[c][to] = b.xi[c][from];
-        b.xj[c][to] = b.xj[c][from];
-        b.vi[c][to] = b.vi[c][from];
-        b.vj[c][to] = b.vj[c][from];
-        b.wi[c][to] = b.wi[c][from];
-        b.wj[c][to] = b.wj[c][from];
-        b.spring[c][to] = b.spring[c][from];
-    }
-    b.ri[to] = b.ri[from];
-    b.rj[to] = b.rj[from];
-    b.imi[to] = b.imi[from];
-    b.imj[to] = b.imj[from];
+    b.i[to] = b.i[from];
+    b.j[to] = b.j[from];
+    b.pair[to] = b.pair[from];
     b.youngs[to] = b.youngs[from];
     b.shear[to] = b.shear[from];
     b.beta[to] = b.beta[from];
@@ -56,7 +54,8 @@ inline void copyHertzLane(HertzPairBatch& b, int from, int to) {
 }
 
 // Evaluates lanes 0 .. count-1 (count <= kLanes) with spring increment time step dt
-// (0 while the world evaluates its first forces).
-void computeHertzPairs(HertzPairBatch& batch, int count, double dt);
+// (0 while the world evaluates its first forces). The lanes gather their own
+// inputs from `src` (vector gathers where the instruction set has them).
+void computeHertzPairs(const HertzPairSources& src, HertzPairBatch& batch, int count, double dt);
 
 }  // namespace petiolab::sim
