@@ -516,18 +516,32 @@ void DemWorld::interactions() {
         flush();
         return broke;
     };
+    auto doSlab = [&](int s) -> int {
+        if constexpr (std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<R, NoRolling>) {
+            return doSlabBatched(s) ? 1 : 0;
+        } else {
+            int broke = 0;
+            for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
+            return broke;
+        }
+    };
     const int slabs = slabs_.slabCount();
     const bool parallelWorth = settings_.threads > 1 && p.size() >= settings_.parallelThreshold && slabs >= 3;
     int broke = 0;
-    for (int colour = 0; colour < 3; ++colour) {
-        PETIOLAB_OMP(omp parallel for schedule(dynamic, 1) reduction(| : broke) num_threads(settings_.threads) if(parallelWorth))
-        for (int s = colour; s < slabs; s += 3) {
-            if constexpr (std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<R, NoRolling>) {
-                broke |= doSlabBatched(s) ? 1 : 0;
-            } else {
-                for (int q = start[s]; q < start[s + 1]; ++q) broke |= doSphere(items[q]) ? 1 : 0;
-            }
+    if (parallelWorth) {
+        for (int colour = 0; colour < 3; ++colour) {
+            PETIOLAB_OMP(omp parallel for schedule(dynamic, 1) reduction(| : broke) num_threads(settings_.threads))
+            for (int s = colour; s < slabs; s += 3) broke |= doSlab(s);
         }
+    } else {
+        // One thread: the slabs as a wavefront 0 | 3 1 | 6 4 2 | 9 7 5 ..., which
+        // visits each sphere's three source slabs (its own and the two beside it) in
+        // the order of their colours, as the colour-by-colour sweep does: the same
+        // sums in the same order, with the data of neighbouring slabs still in cache
+        // (the sweep streams the whole system through the cache three times).
+        for (int wave = 0; 3 * wave - 4 < slabs; ++wave)
+            for (const int s : {3 * wave, 3 * wave - 2, 3 * wave - 4})
+                if (s >= 0 && s < slabs) broke |= doSlab(s);
     }
     for (int k : bondTail_) broke |= doBond(k) ? 1 : 0;
     anyBroke_ = broke != 0;
