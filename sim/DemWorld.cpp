@@ -406,15 +406,6 @@ void DemWorld::interactions() {
     // order, each sphere's bonds after its pairs, exactly as doSphere does one by one.
     const int materialCount = materials_.count();
     const bool oneMaterial = materialCount == 1, anyGroups = !groups_.empty();
-    static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) % sizeof(double) == 0);
-    HertzPairSources sources;
-    sources.x = p.x.data()->data();
-    sources.v = p.v.data()->data();
-    sources.w = p.w.data()->data();
-    sources.radius = p.radius.data();
-    sources.invMass = p.invMass.data();
-    sources.spring = hist.empty() ? nullptr : hist.data()->shear.data();
-    sources.springStride = static_cast<int>(sizeof(ContactHistory) / sizeof(double));
     const PairCoefficients* pairTable = &materials_.pair(0, 0);
     auto doSlabBatched = [&](int slab) -> bool {
         constexpr int kLanes = HertzPairBatch::kLanes;
@@ -427,6 +418,11 @@ void DemWorld::interactions() {
         bool broke = false;
         // Raw pointers, loaded once: through the lambdas' captured references the
         // compiler would reload every vector's data pointer at every lane.
+        const Vec3* const X = p.x.data();
+        const Vec3* const V = p.v.data();
+        const Vec3* const W = p.w.data();
+        const double* const radius = p.radius.data();
+        const double* const invMass = p.invMass.data();
         Vec3* const F = p.f.data();
         Vec3* const T = p.t.data();
         const int* const material = p.material.data();
@@ -442,7 +438,7 @@ void DemWorld::interactions() {
                     copyHertzLane(b, lanes - 1, l);
                     laneCoef[l] = laneCoef[lanes - 1];
                 }
-                computeHertzPairs(sources, b, padded, incrementDt_);
+                computeHertzPairs(b, padded, incrementDt_);
             }
             // Sphere i's force and torque stay in registers over its run of lanes
             // (its partners j > i are other spheres): the same sums in the same order.
@@ -486,6 +482,9 @@ void DemWorld::interactions() {
                 // One material and no clamps (a packing): no material or group reads at all.
                 const int coefRow = oneMaterial ? 0 : material[i] * materialCount;
                 const int gi = anyGroups ? group[i] : -1;
+                // What the pairs read of sphere i, once for its row.
+                const Vec3 xi = X[i], vi = V[i], wi = W[i];
+                const double ri = radius[i], imi = invMass[i];
                 for (int k = rows[i]; k < kEnd; ++k) {
                     if (lanes == kLanes) flush();
                     const int j = partners[k];
@@ -493,6 +492,23 @@ void DemWorld::interactions() {
                     b.i[l] = i;
                     b.j[l] = j;
                     b.pair[l] = k;
+                    const Vec3& xj = X[j];
+                    const Vec3& vj = V[j];
+                    const Vec3& wj = W[j];
+                    const Vec3& sh = H[k].shear;
+                    for (int c = 0; c < 3; ++c) {
+                        b.xi[c][l] = xi[c];
+                        b.xj[c][l] = xj[c];
+                        b.vi[c][l] = vi[c];
+                        b.vj[c][l] = vj[c];
+                        b.wi[c][l] = wi[c];
+                        b.wj[c][l] = wj[c];
+                        b.springIn[c][l] = sh[c];
+                    }
+                    b.ri[l] = ri;
+                    b.rj[l] = radius[j];
+                    b.imi[l] = imi;
+                    b.imj[l] = invMass[j];
                     b.sameClamp[l] = gi >= 0 && gi == group[j] ? 1.0 : 0.0;
                     const int coef = oneMaterial ? 0 : coefRow + material[j];
                     if (laneCoef[l] != coef) {

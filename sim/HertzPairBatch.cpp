@@ -21,16 +21,15 @@ namespace petiolab::sim {
 // component as a_p b_q - a_q b_p: so do the lines below.
 // Runtime dispatch (the build has no -march): AVX-512, AVX2 or baseline SSE2.
 __attribute__((target_clones("avx512f", "avx2", "default")))
-void computeHertzPairs(const HertzPairSources& src, HertzPairBatch& b, int count, double dt) {
+void computeHertzPairs(HertzPairBatch& b, int count, double dt) {
     constexpr double kSqrt56 = 0.91287092917527685576;  // sqrt(5/6), as in HertzMindlinLaw
     PETIOLAB_OMP(omp simd)
     for (int l = 0; l < count; ++l) {
-        const int i = b.i[l], j = b.j[l], i3 = 3 * i, j3 = 3 * j, h = src.springStride * b.pair[l];
-        const double ri = src.radius[i], rj = src.radius[j];
+        const double ri = b.ri[l], rj = b.rj[l];
         const double rs = ri + rj;
-        const double dx = src.x[j3] - src.x[i3];
-        const double dy = src.x[j3 + 1] - src.x[i3 + 1];
-        const double dz = src.x[j3 + 2] - src.x[i3 + 2];
+        const double dx = b.xj[0][l] - b.xi[0][l];
+        const double dy = b.xj[1][l] - b.xi[1][l];
+        const double dz = b.xj[2][l] - b.xi[2][l];
         const double d2 = (dx * dx + dy * dy) + dz * dz;
         const bool touching = !(d2 >= rs * rs) & (b.sameClamp[l] == 0.0);
         const double dist = std::sqrt(d2);
@@ -41,13 +40,13 @@ void computeHertzPairs(const HertzPairSources& src, HertzPairBatch& b, int count
         const double cix = nx * lever, ciy = ny * lever, ciz = nz * lever;  // contact point - xi
         const double cjx = cix - dist * nx, cjy = ciy - dist * ny, cjz = ciz - dist * nz;  // ... - xj
         // (vj + wj x cj) - (vi + wi x ci)
-        const double wjx = src.w[j3], wjy = src.w[j3 + 1], wjz = src.w[j3 + 2];
-        const double wix = src.w[i3], wiy = src.w[i3 + 1], wiz = src.w[i3 + 2];
-        const double rvx = (src.v[j3] + (wjy * cjz - wjz * cjy)) - (src.v[i3] + (wiy * ciz - wiz * ciy));
-        const double rvy = (src.v[j3 + 1] + (wjz * cjx - wjx * cjz)) - (src.v[i3 + 1] + (wiz * cix - wix * ciz));
-        const double rvz = (src.v[j3 + 2] + (wjx * cjy - wjy * cjx)) - (src.v[i3 + 2] + (wix * ciy - wiy * cix));
+        const double wjx = b.wj[0][l], wjy = b.wj[1][l], wjz = b.wj[2][l];
+        const double wix = b.wi[0][l], wiy = b.wi[1][l], wiz = b.wi[2][l];
+        const double rvx = (b.vj[0][l] + (wjy * cjz - wjz * cjy)) - (b.vi[0][l] + (wiy * ciz - wiz * ciy));
+        const double rvy = (b.vj[1][l] + (wjz * cjx - wjx * cjz)) - (b.vi[1][l] + (wiz * cix - wix * ciz));
+        const double rvz = (b.vj[2][l] + (wjx * cjy - wjy * cjx)) - (b.vi[2][l] + (wix * ciy - wiy * cix));
         const double radius = ri * rj / rs;
-        const double im = src.invMass[i] + src.invMass[j];
+        const double im = b.imi[l] + b.imj[l];
         const double invIm = 1.0 / im;
         const double mass = im > 0.0 ? invIm : 0.0;
 
@@ -62,7 +61,7 @@ void computeHertzPairs(const HertzPairSources& src, HertzPairBatch& b, int count
         const double fn = fnElastic + dampRoot * vn;
         const double vtx = rvx - vn * nx, vty = rvy - vn * ny, vtz = rvz - vn * nz;
         // projectOntoTangentPlane: the stored spring keeps its length in the new tangent plane.
-        double sx = src.spring[h], sy = src.spring[h + 1], sz = src.spring[h + 2];
+        double sx = b.springIn[0][l], sy = b.springIn[1][l], sz = b.springIn[2][l];
         const double len2 = (sx * sx + sy * sy) + sz * sz;
         const double sd = (sx * nx + sy * ny) + sz * nz;
         const double px = sx - sd * nx, py = sy - sd * ny, pz = sz - sd * nz;
