@@ -114,6 +114,7 @@ void DemWorld::initialize() {
     if (wallContacts_.size() != walls_.size()) wallContacts_.assign(walls_.size(), WallContacts{});
     lastPower_.assign(groups_.size() + walls_.size(), 0.0);
     neighbors_.setSkin(settings_.skinFraction * particles_.maxRadius());
+    neighbors_.setKeepsRolling(rolling_->keepsHistory());
     neighbors_.setParallelThreshold(settings_.parallelThreshold);
     // The laws in use, called without virtual calls where they are the registered hot ones.
     interact_ = &DemWorld::interactions<ContactLaw, RollingLaw, BondLaw>;
@@ -334,7 +335,7 @@ void DemWorld::interactions() {
     Particles& p = particles_;
     const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
-    auto& hist = neighbors_.history();
+    auto& shearHist = neighbors_.shear();
     const bool rollingHistory = !bondRolling_.empty();
 
     const bool bondDamping = bondNeedsReducedMass();
@@ -390,7 +391,10 @@ void DemWorld::interactions() {
         for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const int j = second[k];
             Vec3 fj = Vec3::Zero(), ti = Vec3::Zero(), tj = Vec3::Zero();
-            if (!contactPair(contact, rolling, i, j, hist[k], false, 0.0, Vec3::Zero(), fj, ti, tj)) continue;
+            ContactHistory h = neighbors_.history(k);
+            const bool touching = contactPair(contact, rolling, i, j, h, false, 0.0, Vec3::Zero(), fj, ti, tj);
+            neighbors_.setHistory(k, h);
+            if (!touching) continue;
             p.f[i] -= fj;
             p.f[j] += fj;
             p.t[i] += ti;
@@ -427,7 +431,7 @@ void DemWorld::interactions() {
         Vec3* const T = p.t.data();
         const int* const material = p.material.data();
         const int* const group = p.group.data();
-        ContactHistory* const H = hist.data();
+        Vec3* const H = shearHist.data();
         const int* const rows = rowStart.data();
         const int* const partners = second.data();
         auto flush = [&] {
@@ -456,7 +460,7 @@ void DemWorld::interactions() {
                     leave();
                     broke |= bondsOf(markSphere[m]);
                 }
-                H[b.pair[l]].shear = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+                H[b.pair[l]] = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
                 if (b.touching[l] == 0.0) continue;
                 const int i = b.i[l], j = b.j[l];
                 if (i != cur) {
@@ -495,7 +499,7 @@ void DemWorld::interactions() {
                     const Vec3& xj = X[j];
                     const Vec3& vj = V[j];
                     const Vec3& wj = W[j];
-                    const Vec3& sh = H[k].shear;
+                    const Vec3& sh = H[k];
                     for (int c = 0; c < 3; ++c) {
                         b.xi[c][l] = xi[c];
                         b.xj[c][l] = xj[c];
@@ -730,9 +734,9 @@ EnergyReport DemWorld::energies() const {
     }
     const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
-    const auto& hist = neighbors_.history();
     for (int i = 0; i + 1 < static_cast<int>(rowStart.size()); ++i)
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) e.contactStrain += contactEnergy(i, second[k], hist[k]);
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
+            e.contactStrain += contactEnergy(i, second[k], neighbors_.history(k));
     for (int wi = 0; wi < wallCount(); ++wi) {
         const WallContacts& wc = wallContacts_[wi];
         for (std::size_t q = 0; q < wc.sphere.size(); ++q) {

@@ -43,12 +43,13 @@ void NeighborList::build(const Particles& p, const PairExclusions& excl) {
     // Keep the old rows for the history transfer.
     oldRowStart_.swap(rowStart_);
     oldSecond_.swap(second_);
-    oldHistory_.swap(history_);
+    oldShear_.swap(shear_);
+    oldRolling_.swap(rolling_);
     const bool haveOld = static_cast<int>(oldRowStart_.size()) == n + 1;
 
     rowStart_.assign(static_cast<std::size_t>(n + 1), 0);
     if (n == 0) {
-        second_.clear(); history_.clear(); xAtBuild_.clear();
+        second_.clear(); shear_.clear(); rolling_.clear(); xAtBuild_.clear();
         return;
     }
     Vec3 lo = p.x[0], hi = p.x[0];
@@ -131,7 +132,9 @@ PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(pa
     for (int i = 0; i < n; ++i) rowStart_[static_cast<std::size_t>(i + 1)] = rowStart_[static_cast<std::size_t>(i)] + count_[static_cast<std::size_t>(i)];
     const int pairs = rowStart_[static_cast<std::size_t>(n)];
     second_.resize(static_cast<std::size_t>(pairs));
-    history_.assign(static_cast<std::size_t>(pairs), ContactHistory{});
+    shear_.assign(static_cast<std::size_t>(pairs), Vec3::Zero());
+    rolling_.assign(keepRolling_ ? static_cast<std::size_t>(pairs) : 0, Vec3::Zero());
+    const bool oldRolling = keepRolling_ && oldRolling_.size() == oldShear_.size();
 PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
         int k = rowStart_[static_cast<std::size_t>(i)];
@@ -146,7 +149,12 @@ PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(pa
             const int aEnd = oldRowStart_[static_cast<std::size_t>(i + 1)];
             for (int b = begin; b < k && a < aEnd;) {
                 const int ja = oldSecond_[static_cast<std::size_t>(a)], jb = second_[static_cast<std::size_t>(b)];
-                if (ja == jb) history_[static_cast<std::size_t>(b++)] = oldHistory_[static_cast<std::size_t>(a++)];
+                if (ja == jb) {
+                    shear_[static_cast<std::size_t>(b)] = oldShear_[static_cast<std::size_t>(a)];
+                    if (oldRolling) rolling_[static_cast<std::size_t>(b)] = oldRolling_[static_cast<std::size_t>(a)];
+                    ++a;
+                    ++b;
+                }
                 else if (ja < jb) ++a;
                 else ++b;
             }
@@ -158,9 +166,9 @@ PETIOLAB_OMP(omp parallel for schedule(dynamic, 256) num_threads(threads_) if(pa
 
 std::size_t NeighborList::memoryBytes() const {
     const auto ints = [](const std::vector<int>& v) { return v.capacity() * sizeof(int); };
-    return ints(rowStart_) + ints(second_) + history_.capacity() * sizeof(ContactHistory) +
-           xAtBuild_.capacity() * sizeof(Vec3) + ints(cellStart_) + ints(cellItems_) + ints(count_) +
-           ints(oldRowStart_) + ints(oldSecond_) + oldHistory_.capacity() * sizeof(ContactHistory);
+    const auto vecs = [](const std::vector<Vec3>& v) { return v.capacity() * sizeof(Vec3); };
+    return ints(rowStart_) + ints(second_) + vecs(shear_) + vecs(rolling_) + vecs(xAtBuild_) + ints(cellStart_) +
+           ints(cellItems_) + ints(count_) + ints(oldRowStart_) + ints(oldSecond_) + vecs(oldShear_) + vecs(oldRolling_);
 }
 
 }  // namespace petiolab::sim
