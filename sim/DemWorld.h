@@ -16,8 +16,12 @@
 // evaluates its own pair's Hertz-Mindlin contact too. Walls keep a short list of
 // the spheres near them (rebuilt with the neighbour list). The laws are called
 // without virtual calls for the registered hot combinations (Hertz-Mindlin with
-// no / constant-torque rolling and bonding-v2). Nothing is allocated in the step
-// loop except at a neighbour-list rebuild.
+// no / constant-torque rolling and bonding-v2); with no rolling law the unbonded
+// Hertz-Mindlin pairs are evaluated in SIMD batches (HertzPairBatch) and
+// scattered in their own order, the same bits as one pair at a time. On one
+// thread the slabs are visited as a wavefront that keeps each sphere's summation
+// order (see interactions()). Nothing is allocated in the step loop except at a
+// neighbour-list rebuild.
 #include <memory>
 #include <vector>
 
