@@ -12,6 +12,7 @@
 #include "sim/ConstantTorqueRolling.h"
 #include "sim/BondLaneBatch.h"
 #include "sim/HertzMindlinLaw.h"
+#include "sim/HertzPairBatch.h"
 #include "sim/ParallelBondLaw.h"
 #include "sim/Parallel.h"
 
@@ -118,6 +119,7 @@ void DemWorld::initialize() {
     if (wallContacts_.size() != walls_.size()) wallContacts_.assign(walls_.size(), WallContacts{});
     lastPower_.assign(groups_.size() + walls_.size(), 0.0);
     neighbors_.setSkin(settings_.skinFraction * particles_.maxRadius());
+    neighbors_.setKeepsRolling(rolling_->keepsHistory());
     neighbors_.setParallelThreshold(settings_.parallelThreshold);
     // The laws in use, called without virtual calls where they are the registered hot ones.
     interact_ = &DemWorld::interactions<ContactLaw, RollingLaw, BondLaw>;
@@ -193,11 +195,18 @@ void DemWorld::rebuildNeighbours() {
     }
 }
 
-bool DemWorld::needsRebuild() const {
+bool DemWorld::needsRebuild(bool freeSpheresChecked, bool freeSphereMoved) const {
     const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
     for (std::size_t w = 0; w < walls_.size(); ++w)
         if ((walls_[w].point - wallPointAtBuild_[w]).squaredNorm() > limit2) return true;
-    return neighbors_.needsRebuild(particles_);
+    if (!freeSpheresChecked) return neighbors_.needsRebuild(particles_);
+    // step() tested the free spheres in its drift pass; the clamps' spheres moved since.
+    if (freeSphereMoved) return true;
+    const auto& xb = neighbors_.positionsAtBuild();
+    for (const auto& g : groups_)
+        for (int m : g.members)
+            if ((particles_.x[m] - xb[static_cast<std::size_t>(m)]).squaredNorm() > limit2) return true;
+    return false;
 }
 
 void DemWorld::applyKinematics(double dt) {
@@ -226,23 +235,34 @@ void DemWorld::step() {
     Particles& p = particles_;
     const bool parallelWorth = n >= settings_.parallelThreshold;
     const Vec3 g = settings_.gravity;
+    // Only bonds read the previous positions, and gravity may be off: a run
+    // without them moves less memory per step (the same numbers either way).
+    const bool keepPrevious = !bonds_.empty();
+    const bool gravity = g != Vec3::Zero();
+    // The neighbour list's displacement test, fused into the drift (one pass over x).
+    const auto& xBuild = neighbors_.positionsAtBuild();
+    const bool fuseCheck = static_cast<int>(xBuild.size()) == n;
+    const double limit2 = 0.25 * neighbors_.skin() * neighbors_.skin();
+    int moved = 0;
     // Half kick and drift; the force arrays are read for the last time here, so
     // they are reset to the external loads in the same pass.
-    PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
+    PETIOLAB_OMP(omp parallel for schedule(static) reduction(max : moved) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
-        xPrev_[i] = p.x[i];
+        if (keepPrevious) xPrev_[i] = p.x[i];
         if (p.group[i] < 0) {
             p.v[i] += (0.5 * dt * p.invMass[i]) * p.f[i];
             p.w[i] += (0.5 * dt * p.invInertia[i]) * p.t[i];
             p.x[i] += dt * p.v[i];
+            if (fuseCheck && (p.x[i] - xBuild[static_cast<std::size_t>(i)]).squaredNorm() > limit2) moved = 1;
         }
-        p.f[i] = p.mass[i] * g + p.fext[i];
+        if (gravity) p.f[i] = p.mass[i] * g + p.fext[i];
+        else p.f[i] = p.fext[i];
         p.t[i] = p.text[i];
     }
     applyKinematics(dt);
     time_ += dt;
     ++steps_;
-    if (needsRebuild()) rebuildNeighbours();
+    if (needsRebuild(fuseCheck, moved != 0)) rebuildNeighbours();
     computeForces();
     PETIOLAB_OMP(omp parallel for schedule(static) num_threads(settings_.threads) if(parallelWorth))
     for (int i = 0; i < n; ++i) {
@@ -431,7 +451,7 @@ void DemWorld::interactions() {
     Particles& p = particles_;
     const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
-    auto& hist = neighbors_.history();
+    auto& shearHist = neighbors_.shear();
     const bool rollingHistory = !bondRolling_.empty();
 
     const bool bondDamping = bondNeedsReducedMass();
@@ -475,18 +495,139 @@ void DemWorld::interactions() {
         if (r.justBroke) b.justBroke = 1;
         return r.justBroke;
     };
-    auto doSphere = [&](int i) {
+    // Sphere i's unbonded neighbour pairs, one at a time.
+    auto pairsOf = [&](int i) {
         for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) {
             const int j = second[k];
             Vec3 fj = Vec3::Zero(), ti = Vec3::Zero(), tj = Vec3::Zero();
-            if (!contactPair(contact, rolling, i, j, hist[k], false, 0.0, Vec3::Zero(), fj, ti, tj)) continue;
+            ContactHistory h = neighbors_.history(k);
+            const bool touching = contactPair(contact, rolling, i, j, h, false, 0.0, Vec3::Zero(), fj, ti, tj);
+            neighbors_.setHistory(k, h);
+            if (!touching) continue;
             p.f[i] -= fj;
             p.f[j] += fj;
             p.t[i] += ti;
             p.t[j] += tj;
         }
     };
-    // The hot combination runs its bonds through SIMD lanes, a chunk at a time.
+
+    const auto& start = slabs_.start();
+    const auto& items = slabs_.items();
+    // The hot combination (Hertz-Mindlin, no rolling law): a slab's neighbour pairs
+    // are evaluated in SIMD batches (HertzPairBatch) and scattered in their own
+    // order, exactly as pairsOf does one by one.
+    const int materialCount = materials_.count();
+    const bool oneMaterial = materialCount == 1, anyGroups = !groups_.empty();
+    const PairCoefficients* pairTable = &materials_.pair(0, 0);
+    auto pairsOfSlabBatched = [&](int slab) {
+        constexpr int kLanes = HertzPairBatch::kLanes;
+        HertzPairBatch b;
+        int laneCoef[kLanes];  // which material pair a lane's coefficients hold (most runs: one for all)
+        std::fill(laneCoef, laneCoef + kLanes, -1);
+        int lanes = 0;
+        // Raw pointers, loaded once: through the lambdas' captured references the
+        // compiler would reload every vector's data pointer at every lane.
+        const Vec3* const X = p.x.data();
+        const Vec3* const V = p.v.data();
+        const Vec3* const W = p.w.data();
+        const double* const radius = p.radius.data();
+        const double* const invMass = p.invMass.data();
+        Vec3* const F = p.f.data();
+        Vec3* const T = p.t.data();
+        const int* const material = p.material.data();
+        const int* const group = p.group.data();
+        Vec3* const H = shearHist.data();
+        const int* const rows = rowStart.data();
+        const int* const partners = second.data();
+        auto flush = [&] {
+            if (lanes == 0) return;
+            // Pad to whole vectors with copies of the last pair (results ignored).
+            const int padded = std::min(kLanes, (lanes + 7) & ~7);
+            for (int l = lanes; l < padded; ++l) {
+                copyHertzLane(b, lanes - 1, l);
+                laneCoef[l] = laneCoef[lanes - 1];
+            }
+            computeHertzPairs(b, padded, incrementDt_);
+            // Sphere i's force and torque stay in registers over its run of lanes
+            // (its partners j > i are other spheres): the same sums in the same order.
+            int cur = -1;
+            Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+            auto leave = [&] {
+                if (cur < 0) return;
+                F[cur] = fi;
+                T[cur] = ti;
+                cur = -1;
+            };
+            for (int l = 0; l < lanes; ++l) {
+                H[b.pair[l]] = {b.spring[0][l], b.spring[1][l], b.spring[2][l]};
+                if (b.touching[l] == 0.0) continue;
+                const int i = b.i[l], j = b.j[l];
+                if (i != cur) {
+                    leave();
+                    cur = i;
+                    fi = F[i];
+                    ti = T[i];
+                }
+                const Vec3 fj(b.fj[0][l], b.fj[1][l], b.fj[2][l]);
+                fi -= fj;
+                F[j] += fj;
+                ti += Vec3(b.ti[0][l], b.ti[1][l], b.ti[2][l]);
+                T[j] += Vec3(b.tj[0][l], b.tj[1][l], b.tj[2][l]);
+            }
+            leave();
+            lanes = 0;
+        };
+        for (int q = start[slab]; q < start[slab + 1]; ++q) {
+            const int i = items[q];
+            const int kEnd = rows[i + 1];
+            if (rows[i] >= kEnd) continue;
+            // One material and no clamps (a packing): no material or group reads at all.
+            const int coefRow = oneMaterial ? 0 : material[i] * materialCount;
+            const int gi = anyGroups ? group[i] : -1;
+            // What the pairs read of sphere i, once for its row.
+            const Vec3 xi = X[i], vi = V[i], wi = W[i];
+            const double ri = radius[i], imi = invMass[i];
+            for (int k = rows[i]; k < kEnd; ++k) {
+                if (lanes == kLanes) flush();
+                const int j = partners[k];
+                const int l = lanes++;
+                b.i[l] = i;
+                b.j[l] = j;
+                b.pair[l] = k;
+                const Vec3& xj = X[j];
+                const Vec3& vj = V[j];
+                const Vec3& wj = W[j];
+                const Vec3& sh = H[k];
+                for (int c = 0; c < 3; ++c) {
+                    b.xi[c][l] = xi[c];
+                    b.xj[c][l] = xj[c];
+                    b.vi[c][l] = vi[c];
+                    b.vj[c][l] = vj[c];
+                    b.wi[c][l] = wi[c];
+                    b.wj[c][l] = wj[c];
+                    b.springIn[c][l] = sh[c];
+                }
+                b.ri[l] = ri;
+                b.rj[l] = radius[j];
+                b.imi[l] = imi;
+                b.imj[l] = invMass[j];
+                b.sameClamp[l] = gi >= 0 && gi == group[j] ? 1.0 : 0.0;
+                const int coef = oneMaterial ? 0 : coefRow + material[j];
+                if (laneCoef[l] != coef) {
+                    const PairCoefficients& pc = pairTable[coef];
+                    b.youngs[l] = pc.effectiveYoungs_Pa;
+                    b.shear[l] = pc.effectiveShear_Pa;
+                    b.beta[l] = pc.beta;
+                    b.shearRoot[l] = pc.shearToNormalStiffnessRoot;
+                    b.friction[l] = pc.friction;
+                    laneCoef[l] = coef;
+                }
+            }
+        }
+        flush();
+    };
+
+    // The hot bond laws run a slab's bonds through SIMD lanes, a chunk at a time.
     constexpr bool laneLaws = std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<B, ParallelBondLaw> &&
                               (std::is_same_v<R, NoRolling> || std::is_same_v<R, ConstantTorqueRolling>);
     BondLaneSettings laneSettings;
@@ -496,20 +637,19 @@ void DemWorld::interactions() {
     // GCC 12 does not vectorise the loop with both bond damping and rolling (the
     // lanes then run one at a time, slower than the reference): Auto skips it.
     const bool lanesVectorised = !(laneSettings.dampingRatio > 0.0 && laneSettings.constantTorqueRolling);
-    const bool lanes = laneLaws && !rollingHistory &&
-                       (settings_.bondPath == BondPath::Lanes ||
-                        (settings_.bondPath == BondPath::Auto && lanesVectorised && bondLanesPay()));
+    const bool bondLanes = laneLaws && !rollingHistory &&
+                           (settings_.bondPath == BondPath::Lanes ||
+                            (settings_.bondPath == BondPath::Auto && lanesVectorised && bondLanesPay()));
     // Per thread: its lanes (scratch) and how its bonds were updated.
     struct ThreadScratch {
         BondLaneBatch lanes;
         BondPathCounts counts;
     };
-    auto doSlab = [&](int s, ThreadScratch& scratch) -> bool {
-        for (int q = slabs_.start()[s]; q < slabs_.start()[s + 1]; ++q) doSphere(slabs_.items()[q]);
+    auto bondsOfSlab = [&](int s, ThreadScratch& scratch) -> bool {
         bool broke = false;
         const int* ks = slabBonds_.data();
         const int first = slabBondStart_[static_cast<std::size_t>(s)], last = slabBondStart_[static_cast<std::size_t>(s + 1)];
-        if (lanes) {
+        if (bondLanes) {
             BondLaneBatch& lb = scratch.lanes;
             for (int q = first; q < last; q += BondLaneBatch::W) {
                 const int count = std::min(BondLaneBatch::W, last - q);
@@ -523,22 +663,44 @@ void DemWorld::interactions() {
         }
         return broke;
     };
-
+    // A slab: its spheres' neighbour pairs, then its bonds.
+    auto doSlab = [&](int s, ThreadScratch& scratch) -> int {
+        if constexpr (std::is_same_v<C, HertzMindlinLaw> && std::is_same_v<R, NoRolling>) {
+            pairsOfSlabBatched(s);
+        } else {
+            for (int q = start[s]; q < start[s + 1]; ++q) pairsOf(items[q]);
+        }
+        return bondsOfSlab(s, scratch) ? 1 : 0;
+    };
+    auto addCounts = [&](const BondPathCounts& c) {
+        bondPaths_.lanes += c.lanes;
+        bondPaths_.scalar += c.scalar;
+    };
     const int slabs = slabs_.slabCount();
     const bool parallelWorth = settings_.threads > 1 && p.size() >= settings_.parallelThreshold && slabs >= 3;
     int broke = 0;
-    for (int colour = 0; colour < 3; ++colour) {
-        PETIOLAB_OMP(omp parallel num_threads(settings_.threads) if(parallelWorth))
-        {
-            ThreadScratch scratch;
-            PETIOLAB_OMP(omp for schedule(dynamic, 1) reduction(| : broke))
-            for (int s = colour; s < slabs; s += 3) broke |= doSlab(s, scratch) ? 1 : 0;
-            PETIOLAB_OMP(omp critical(petiolab_bond_counts))
+    if (parallelWorth) {
+        for (int colour = 0; colour < 3; ++colour) {
+            PETIOLAB_OMP(omp parallel num_threads(settings_.threads))
             {
-                bondPaths_.lanes += scratch.counts.lanes;
-                bondPaths_.scalar += scratch.counts.scalar;
+                ThreadScratch scratch;
+                PETIOLAB_OMP(omp for schedule(dynamic, 1) reduction(| : broke))
+                for (int s = colour; s < slabs; s += 3) broke |= doSlab(s, scratch);
+                PETIOLAB_OMP(omp critical(petiolab_bond_counts))
+                addCounts(scratch.counts);
             }
         }
+    } else {
+        // One thread: the slabs as a wavefront 0 | 3 1 | 6 4 2 | 9 7 5 ..., which
+        // visits each sphere's three source slabs (its own and the two beside it) in
+        // the order of their colours, as the colour-by-colour sweep does: the same
+        // sums in the same order, with the data of neighbouring slabs still in cache
+        // (the sweep streams the whole system through the cache three times).
+        ThreadScratch scratch;
+        for (int wave = 0; 3 * wave - 4 < slabs; ++wave)
+            for (const int s : {3 * wave, 3 * wave - 2, 3 * wave - 4})
+                if (s >= 0 && s < slabs) broke |= doSlab(s, scratch);
+        addCounts(scratch.counts);
     }
     for (int k : bondTail_) broke |= doBond(k) ? 1 : 0;
     bondPaths_.scalar += static_cast<long>(bondTail_.size());
@@ -712,9 +874,9 @@ EnergyReport DemWorld::energies() const {
     }
     const auto& rowStart = neighbors_.rowStart();
     const auto& second = neighbors_.secondOf();
-    const auto& hist = neighbors_.history();
     for (int i = 0; i + 1 < static_cast<int>(rowStart.size()); ++i)
-        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k) e.contactStrain += contactEnergy(i, second[k], hist[k]);
+        for (int k = rowStart[i]; k < rowStart[i + 1]; ++k)
+            e.contactStrain += contactEnergy(i, second[k], neighbors_.history(k));
     for (int wi = 0; wi < wallCount(); ++wi) {
         const WallContacts& wc = wallContacts_[wi];
         for (std::size_t q = 0; q < wc.sphere.size(); ++q) {

@@ -16,10 +16,14 @@
 // evaluates its own pair's Hertz-Mindlin contact too. Walls keep a short list of
 // the spheres near them (rebuilt with the neighbour list). The laws are called
 // without virtual calls for the registered hot combinations (Hertz-Mindlin with
-// no / constant-torque rolling and bonding-v2); for those, each slab's bonds are
-// updated eight at a time in SIMD lanes (BondLaneBatch) where the CPU makes that
-// pay, with the same numbers as one at a time. Nothing is allocated in the step
-// loop except at a neighbour-list rebuild.
+// no / constant-torque rolling and bonding-v2). For those, a slab's unbonded
+// Hertz-Mindlin pairs (no rolling law) are evaluated in SIMD batches
+// (HertzPairBatch) and then its bonds eight at a time in SIMD lanes
+// (BondLaneBatch, where the CPU makes that pay), each scattered in its own fixed
+// order: the same bits as one pair and one bond at a time. On one thread the slabs
+// are visited as a wavefront that keeps each sphere's summation order (see
+// interactions()). Nothing is allocated in the step loop except at a
+// neighbour-list rebuild.
 #include <memory>
 #include <vector>
 
@@ -142,7 +146,9 @@ private:
         std::vector<Vec3> force;  // on the sphere, this step
     };
     void rebuildNeighbours();
-    bool needsRebuild() const;
+    // Whether anything moved skin/2 since the last build; step() passes whether it
+    // already tested the free spheres in its drift pass, and the answer.
+    bool needsRebuild(bool freeSpheresChecked, bool freeSphereMoved) const;
     void computeForces();
     void resetForces();
     template <class C, class R, class B>
