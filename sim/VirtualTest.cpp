@@ -228,9 +228,13 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     r.features["broken_bonds_shear"] = shear;
     r.features["broken_bond_fraction"] = world_.bonds().empty() ? 0.0 : double(normal + shear) / world_.bonds().size();
 
-    // Quasi-static checks over the second half of the loading.
+    // Quasi-static checks over the second half of the loading; when bonds broke,
+    // of the loading up to the peak: the features come from there, and the
+    // release after a fracture is dynamic by nature (the lab's specimen snaps too).
+    const bool broke = normal + shear > 0;
+    const std::size_t checkEnd = broke && ip + 1 < c.x.size() ? ip + 1 : c.x.size();
     double kin = 0.0, num = 0.0, den = 0.0;
-    for (std::size_t i = c.x.size() / 2; i < c.x.size(); ++i) {
+    for (std::size_t i = checkEnd / 2; i < checkEnd; ++i) {
         if (r.externalWork_J[i] > 0) kin = std::max(kin, r.kineticEnergy_J[i] / r.externalWork_J[i]);
         num += std::abs(c.y[i] - r.partner[i]);
         den += std::abs(c.y[i]);
@@ -238,6 +242,7 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     const double imbalance = den > 0 ? num / den : 0.0;
     r.diagnostics["kinetic_to_external_work_ratio"] = kin;
     r.diagnostics["end_force_imbalance_ratio"] = imbalance;
+    r.diagnostics["quasi_static_check_to_x"] = c.x[checkEnd - 1];  // curve units (SI)
     r.diagnostics["steps"] = static_cast<double>(steps_);
     r.diagnostics["time_step_s"] = world_.timeStep();
     r.diagnostics["simulated_time_s"] = world_.time();
@@ -249,9 +254,10 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     if (!r.quasiStatic) {
         char buf[256];
         std::snprintf(buf, sizeof buf,
-                      "run was not quasi-static: kinetic/external work %.3g (limit %.3g), end-reaction imbalance %.3g "
+                      "run was not quasi-static%s: kinetic/external work %.3g (limit %.3g), end-reaction imbalance %.3g "
                       "(limit %.3g); lower the speed-up",
-                      kin, o_.maxKineticRatio, imbalance, o_.maxImbalance);
+                      checkEnd < c.x.size() ? " before its peak" : "", kin, o_.maxKineticRatio, imbalance,
+                      o_.maxImbalance);
         r.warnings.push_back(buf);
     }
     return r;

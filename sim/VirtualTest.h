@@ -6,8 +6,9 @@
 //             pressed down at mid-span (analytic walls).
 // Quasi-static control: the loading speed is the lab speed times `speedup`, and
 // the masses may be scaled; the run measures whether it stayed quasi-static (kinetic
-// energy over external work, and the balance of the reactions at the two ends) and
-// warns when it did not.
+// energy over external work, and the balance of the reactions at the two ends, over
+// the second half of the loading, or of the loading up to the peak when bonds broke)
+// and warns when it did not.
 #include <functional>
 #include <map>
 #include <string>
