@@ -1,11 +1,10 @@
-// No contraction of a*b + c into one fused multiply-add (AVX-512 brings FMA with
-// it): a fused operation rounds once instead of twice, and the lanes must give
-// the scalar contact path's result bit for bit on every instruction set.
-// No trapping math: the branch-free loop computes every alternative (1/m* of an
-// immovable pair, the Coulomb cut of a lane that does not slide) and selects;
-// nothing in the solver traps on floating-point exceptions, and the selected
-// values are the same IEEE results either way.
-#pragma GCC optimize("fp-contract=off", "no-trapping-math")
+// Compiled (sim/CMakeLists.txt) without contraction of a*b + c into one fused
+// multiply-add (AVX-512 brings FMA with it): a fused operation rounds once instead
+// of twice, and the lanes must give the scalar contact path's result bit for bit
+// on every instruction set. And without trapping math: the branch-free loop
+// computes every alternative (1/m* of an immovable pair, the Coulomb cut of a
+// lane that does not slide) and selects; nothing in the solver traps on
+// floating-point exceptions, and the selected values are the same IEEE results.
 
 #include "sim/HertzPairBatch.h"
 
