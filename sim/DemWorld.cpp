@@ -354,19 +354,37 @@ inline bool DemWorld::contactPair(const C& contact, const R& rolling, int i, int
 
 void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) const {
     const Particles& p = particles_;
+    constexpr int W = BondLaneBatch::W;
     lb.count = count;
-    for (int l = 0; l < BondLaneBatch::W; ++l) {  // unused lanes repeat lane 0 (finite numbers, ignored)
-        const Bond& b = bonds_[static_cast<std::size_t>(ks[l < count ? l : 0])];
-        const int i = b.i, j = b.j;
+    // Field by field over the lanes (one array's base pointer live at a time: the
+    // copy is load/store bound, and spilling eight base pointers cost more).
+    int I[W], J[W];
+    const Bond* bond[W];
+    for (int l = 0; l < W; ++l) {  // unused lanes repeat lane 0 (finite numbers, ignored)
+        bond[l] = &bonds_[static_cast<std::size_t>(ks[l < count ? l : 0])];
+        I[l] = bond[l]->i;
+        J[l] = bond[l]->j;
+    }
+    auto copyPair = [&](const Vec3* src, double (&toI)[3][W], double (&toJ)[3][W]) {
+        for (int l = 0; l < W; ++l) {
+            const Vec3& a = src[I[l]];
+            const Vec3& b = src[J[l]];
+            toI[0][l] = a[0];
+            toI[1][l] = a[1];
+            toI[2][l] = a[2];
+            toJ[0][l] = b[0];
+            toJ[1][l] = b[1];
+            toJ[2][l] = b[2];
+        }
+    };
+    copyPair(p.x.data(), lb.xi, lb.xj);
+    copyPair(xPrev_.data(), lb.pi, lb.pj);
+    copyPair(p.v.data(), lb.vi, lb.vj);
+    copyPair(p.w.data(), lb.wi, lb.wj);
+    for (int l = 0; l < W; ++l) {
+        const Bond& b = *bond[l];
+        const int i = I[l], j = J[l];
         for (int a = 0; a < 3; ++a) {
-            lb.xi[a][l] = p.x[i][a];
-            lb.xj[a][l] = p.x[j][a];
-            lb.pi[a][l] = xPrev_[i][a];
-            lb.pj[a][l] = xPrev_[j][a];
-            lb.vi[a][l] = p.v[i][a];
-            lb.vj[a][l] = p.v[j][a];
-            lb.wi[a][l] = p.w[i][a];
-            lb.wj[a][l] = p.w[j][a];
             lb.shearForce[a][l] = b.shearForce[a];
             lb.bendMoment[a][l] = b.bendMoment[a];
             lb.contactShear[a][l] = b.contactShear[a];
