@@ -94,10 +94,12 @@ Rate bondedPetiole(int target, int threads, long steps, const fs::path& dumpTo =
     r.rssPerParticle = (residentBytes() - rss0) / w.particles().size();
     r.dt = w.timeStep();
     r.steps = steps;
+    char rss[64];
+    if (r.rssPerParticle > 0) std::snprintf(rss, sizeof rss, "%5.0f B/sphere measured (RSS growth)", r.rssPerParticle);
+    else std::snprintf(rss, sizeof rss, "RSS growth n/a (memory of an earlier run reused)");
     std::printf("bonded petiole   %7d spheres %8zu bonds  %9.3g particle-steps/s  %9.3g bond-steps/s  "
-                "memory %5.0f B/sphere measured (RSS growth), %5.0f B/sphere in the solver's arrays\n",
-                w.particles().size(), w.bonds().size(), r.particleSteps, r.bondSteps, r.rssPerParticle,
-                r.bytesPerParticle);
+                "memory %s, %5.0f B/sphere in the solver's arrays\n",
+                w.particles().size(), w.bonds().size(), r.particleSteps, r.bondSteps, rss, r.bytesPerParticle);
     return r;
 }
 
