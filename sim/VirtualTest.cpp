@@ -242,12 +242,15 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     const double imbalance = den > 0 ? num / den : 0.0;
     r.diagnostics["kinetic_to_external_work_ratio"] = kin;
     r.diagnostics["end_force_imbalance_ratio"] = imbalance;
-    r.diagnostics["quasi_static_check_to_x"] = c.x[checkEnd - 1];  // curve units (SI)
+    // Dimensioned keys carry their unit (lab units, like the features).
+    if (o_.kind == TestKind::Torsion) r.diagnostics["quasi_static_check_to_deg"] = c.x[checkEnd - 1] * 180.0 / std::numbers::pi;
+    else r.diagnostics["quasi_static_check_to_mm"] = c.x[checkEnd - 1] * 1e3;
     r.diagnostics["steps"] = static_cast<double>(steps_);
     r.diagnostics["time_step_s"] = world_.timeStep();
     r.diagnostics["simulated_time_s"] = world_.time();
-    r.diagnostics["loading_speed_sim"] = simSpeed_;
-    r.diagnostics["loading_speed_lab"] = o_.labRate;
+    const bool angular = o_.kind == TestKind::Torsion;
+    r.diagnostics[angular ? "loading_speed_sim_rad_per_s" : "loading_speed_sim_m_per_s"] = simSpeed_;
+    r.diagnostics[angular ? "loading_speed_lab_rad_per_s" : "loading_speed_lab_m_per_s"] = o_.labRate;
     r.diagnostics["speedup"] = o_.speedup;
     r.diagnostics["speed_ramp_s"] = rampTime_s_;
     r.quasiStatic = kin <= o_.maxKineticRatio && imbalance <= o_.maxImbalance;

@@ -30,6 +30,7 @@ struct SimulateOptions {
     double end = 0.0;
     std::string direction = "left";
     double speedup = 0.0;
+    double ramp = 0.05;
     double massScale = 0.0;
     std::string quality = "default";
     std::string packing;
@@ -82,6 +83,7 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     s.preset = o.quality;
     s.diameter_m = o.resolution_mm * 1e-3;
     s.speedup = o.speedup;
+    s.rampFraction = o.ramp;
     s.massScale = o.massScale;
     s.packing = o.packing;
     s.fixtures = o.fixtures;
@@ -149,6 +151,10 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--end", o->end, "Stop after this displacement (mm) or angle (deg)");
     cmd->add_option("--direction", o->direction, "Torsion direction: left | right")->capture_default_str();
     cmd->add_option("--speedup", o->speedup, "Simulated / lab speed (default: from --quality)");
+    cmd->add_option("--ramp", o->ramp,
+                    "Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start)")
+        ->check(CLI::Range(0.0, 0.95))
+        ->capture_default_str();
     cmd->add_option("--mass-scale", o->massScale, "Mass scaling factor (>= 1)");
     cmd->add_option("--quality", o->quality, "Resolution preset: coarse | default | fine")->capture_default_str();
     cmd->add_option("--packing", o->packing, "hcp | sc | random (default hcp)");
