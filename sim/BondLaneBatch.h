@@ -6,17 +6,18 @@
 // Why: a bonded run spends nearly all its time in this update (hundreds of
 // instructions per bond and step done one bond at a time). The world gathers a
 // chunk of bonds into these structure-of-arrays lanes, evaluateBondLanes() runs
-// the arithmetic as one SIMD loop over the lanes (compiled for AVX-512, AVX2 and
-// the baseline, picked at run time), and the world scatters the results in bond
-// order. The lane code is the scalar code of ParallelBondLaw::apply,
+// the arithmetic as one SIMD loop over the lanes (compiled for AVX-512 and for
+// the baseline, picked at run time; the world uses the lanes only where the
+// AVX-512 clone runs, see bondLanesPay), and the world scatters the results in
+// bond order. The lane code is the scalar code of ParallelBondLaw::apply,
 // HertzMindlinLaw::apply, ConstantTorqueRolling::torque and DemWorld::contactPair
 // written operation for operation in the same order, so both paths give the same
 // numbers (tests/sim/bond_lane_batch_test.cpp compares them).
 //
 // A lane whose bond turns by a large angle in one step (spin >= 1e-3 rad, where
-// the scalar code leaves its Taylor series for cos/sin) is flagged
-// `needsScalar` and left untouched: the world evaluates that bond with the
-// scalar law instead.
+// the scalar code leaves its Taylor series for cos/sin; or an axis reversed
+// within one step) is flagged `needsScalar` and its results are ignored: the
+// world evaluates that bond with the scalar law instead.
 
 namespace petiolab::sim {
 
