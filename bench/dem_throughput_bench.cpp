@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "sim/BondLaneBatch.h"
 #include "sim/DemModel.h"
 #include "sim/LawRegistry.h"
 #include "sim/Parallel.h"
@@ -204,6 +205,9 @@ int main(int argc, char** argv) {
     const int threads = argc > 1 ? std::max(1, std::atoi(argv[1])) : availableThreads();
     const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
     std::printf("PetioLab DEM throughput, %d thread(s)%s\n", threads, quick ? " (quick)" : "");
+    // The bonded figures depend on it: the bond lanes run only where the CPU has AVX-512.
+    std::printf("bond update: %s\n", bondLanesPay() ? "SIMD lanes (AVX-512 on this CPU)"
+                                                    : "one bond at a time (no AVX-512 on this CPU: the lanes would not pay)");
     double load[1] = {0.0};
     std::printf("(figures measured on whatever else the machine is running: under load, compare ratios, not rates; "
                 "load average now %.2f)\n", getloadavg(load, 1) == 1 ? load[0] : -1.0);
