@@ -31,7 +31,8 @@ struct BondLaneSettings {
 
 struct alignas(64) BondLaneBatch {
     static constexpr int W = kBondLanes;
-    int count = 0;  // lanes in use; the rest hold a copy of lane 0 and are ignored
+    // Every lane is evaluated; the world fills a short chunk's spare lanes with
+    // copies of lane 0 and ignores their results.
 
     // --- inputs: the two spheres (i = the bond's lower index) ---
     double xi[3][W], xj[3][W];   // positions now

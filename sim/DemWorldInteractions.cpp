@@ -75,7 +75,6 @@ inline bool DemWorld::contactPair(const C& contact, const R& rolling, int i, int
 void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) const {
     const Particles& p = particles_;
     constexpr int W = BondLaneBatch::W;
-    lb.count = count;
     // Field by field over the lanes (one array's base pointer live at a time: the
     // copy is load/store bound, and spilling eight base pointers cost more).
     int I[W], J[W];
@@ -117,12 +116,13 @@ void DemWorld::gatherBondLanes(const int* ks, int count, BondLaneBatch& lb) cons
         lb.intact[l] = b.broken == BondBreakMode::None ? 1.0 : 0.0;
         lb.normalForce[l] = b.normalForce;
         lb.twistMoment[l] = b.twistMoment;
-        // One property set and one sphere material (the usual specimen): every lane's key is 0.
-        if (uniformBonds_ && lb.constantsKey[l] == 0) continue;
-        const int mi = p.material[i], mj = p.material[j];
-        const long key = uniformBonds_ ? 0 : (static_cast<long>(b.property) * materials_.count() + mi) * materials_.count() + mj;
+        // One property set and one sphere material (the usual specimen): every lane's
+        // key is 0, and the materials are not even read.
+        const long nm = materials_.count();
+        const long key = uniformBonds_ ? 0 : (static_cast<long>(b.property) * nm + p.material[i]) * nm + p.material[j];
         if (lb.constantsKey[l] == key) continue;
         lb.constantsKey[l] = key;
+        const int mi = p.material[i], mj = p.material[j];
         const BondConstants& c = bondConstants_[b.property];
         lb.kn[l] = c.kn;
         lb.kt[l] = c.kt;

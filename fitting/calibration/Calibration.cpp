@@ -116,6 +116,28 @@ bool replicatesIdentical(const CalibrationStage& s) {
     return anyReplicate;
 }
 
+// A design's runs as the simulator's named factor values and as coded rows.
+struct DesignPoints {
+    std::vector<std::map<std::string, double>> points;
+    std::vector<std::vector<double>> coded;
+};
+
+DesignPoints designPoints(const Design& design, const std::vector<std::string>& names) {
+    DesignPoints d;
+    const Eigen::MatrixXd act = design.actual();
+    for (int i = 0; i < design.runs(); ++i) {
+        std::map<std::string, double> p;
+        std::vector<double> c;
+        for (int j = 0; j < static_cast<int>(names.size()); ++j) {  // the factors set by setFactors(names, ...)
+            p[names[static_cast<std::size_t>(j)]] = act(i, j);
+            c.push_back(design.coded(i, j));
+        }
+        d.points.push_back(std::move(p));
+        d.coded.push_back(std::move(c));
+    }
+    return d;
+}
+
 Eigen::MatrixXd codedMatrix(const CalibrationStage& s) {
     Eigen::MatrixXd X(static_cast<int>(s.runs.size()), static_cast<int>(s.runs.front().coded.size()));
     for (int i = 0; i < X.rows(); ++i)
@@ -174,22 +196,10 @@ RsmOutcome rsmStage(RunPool& pool, const ParameterSet& fixed, const std::vector<
     Design ccd = centralComposite(cp);
     ccd.setFactors(names, low, high);
     {
-        std::vector<std::map<std::string, double>> pts;
-        std::vector<std::vector<double>> coded;
-        const Eigen::MatrixXd act = ccd.actual();
-        for (int i = 0; i < ccd.runs(); ++i) {
-            std::map<std::string, double> p;
-            std::vector<double> c;
-            for (int j = 0; j < ccd.factorCount(); ++j) {
-                p[factors[j].name] = act(i, j);
-                c.push_back(ccd.coded(i, j));
-            }
-            pts.push_back(p);
-            coded.push_back(c);
-        }
+        const DesignPoints d = designPoints(ccd, names);
         feedback.message(label + ": " + std::to_string(ccd.runs()) + " runs x " + std::to_string(reps) +
                          " replicate(s)");
-        out.stage = evaluate(pool, fixed, targets, params.preset, reps, params.seed, stageId, pts, coded, feedback);
+        out.stage = evaluate(pool, fixed, targets, params.preset, reps, params.seed, stageId, d.points, d.coded, feedback);
     }
     out.stage.codedFactors = names;
     out.stage.analysis["design"] = ccd;
@@ -296,24 +306,12 @@ CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feed
     Design pb = plackettBurman({params.screeningRuns, k, 0, false});
     pb.setFactors(names, lows, highs);
     {
-        std::vector<std::map<std::string, double>> pts;
-        std::vector<std::vector<double>> coded;
-        const Eigen::MatrixXd act = pb.actual();
-        for (int i = 0; i < pb.runs(); ++i) {
-            std::map<std::string, double> p;
-            std::vector<double> c;
-            for (int j = 0; j < k; ++j) {
-                p[names[j]] = act(i, j);
-                c.push_back(pb.coded(i, j));
-            }
-            pts.push_back(p);
-            coded.push_back(c);
-        }
+        const DesignPoints d = designPoints(pb, names);
         SubFeedback fb(feedback, 0.0, 0.3);
         feedback.message("screening: Plackett-Burman, " + std::to_string(pb.runs()) + " runs x " +
                          std::to_string(reps) + " replicate(s)");
-        out.screening = evaluate(pool, params.base, params.targets, params.preset, reps, params.seed, Screening, pts,
-                                 coded, fb);
+        out.screening = evaluate(pool, params.base, params.targets, params.preset, reps, params.seed, Screening,
+                                 d.points, d.coded, fb);
     }
     out.screening.name = "screening";
     if (reps > 1 && replicatesIdentical(out.screening))

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/DemRun.h"
 #include "sim/DemWorld.h"
 #include "sim/LawRegistry.h"
 
@@ -22,6 +23,30 @@ inline std::unique_ptr<DemWorld> makeWorld(MaterialTable materials, double dt, c
     s.threads = threads;
     return std::make_unique<DemWorld>(std::move(materials), makeContactLaw(contact), makeRollingLaw(rolling),
                                       makeBondLaw("bonding-v2"), s);
+}
+
+// The coarse preset's three-point bending of a 70 mm, 3.5 mm petiole over a 50 mm
+// span with the study's parameters (the run the calibration repeats). The
+// parameter set leaves local damping to the resolution preset, as the shipped
+// preset does.
+struct StudyBendingRun {
+    ParameterSet params;
+    SpecimenGeometry geometry;
+    SimulationProtocol protocol;
+    DemRunSettings settings;
+};
+
+inline StudyBendingRun coarseStudyBending() {
+    StudyBendingRun r;
+    r.params = ModelParameters{}.toParameterSet("study");
+    r.params.values.erase("local_damping");
+    r.geometry.length_m = 0.070;
+    r.geometry.radius_m = 3.5e-3;
+    r.protocol.kind = TestKind::Bending;
+    r.protocol.span_m = 0.050;
+    r.settings.preset = "coarse";
+    r.settings.curvePoints = 200;
+    return r;
 }
 
 }  // namespace petiolab::sim::test

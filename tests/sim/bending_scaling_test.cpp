@@ -15,6 +15,7 @@
 
 #include <cmath>
 
+#include "SimTestSupport.h"
 #include "core/Feedback.h"
 #include "sim/DemRun.h"
 #include "sim/Packing.h"
@@ -101,22 +102,11 @@ TEST(VirtualTests, BendingStiffnessScalesWithOneOverSpanCubed) {
 // force at half the speed-up (the response of a quasi-static run does not depend on
 // the loading rate: the requirement, as in QuasiStaticAnswerDoesNotDependOnSpeedup).
 TEST(VirtualTests, CoarsePresetBendingIsQuasiStaticAndRateIndependent) {
-    ModelParameters m;
-    ParameterSet params = m.toParameterSet("study");
-    params.values.erase("local_damping");  // as the shipped preset: the resolution preset's damping applies
-    SpecimenGeometry g;
-    g.length_m = 0.070;
-    g.radius_m = 3.5e-3;
-    SimulationProtocol p;
-    p.kind = TestKind::Bending;
-    p.span_m = 0.050;
-    DemRunSettings s;
-    s.preset = "coarse";
-    s.curvePoints = 200;
+    test::StudyBendingRun run = test::coarseStudyBending();
     NullFeedback fb;
-    const DemRunReport preset = runDemTest(params, g, p, s, fb);
-    s.speedup = 0.5 * preset.speedup;
-    const DemRunReport half = runDemTest(params, g, p, s, fb);
+    const DemRunReport preset = runDemTest(run.params, run.geometry, run.protocol, run.settings, fb);
+    run.settings.speedup = 0.5 * preset.speedup;
+    const DemRunReport half = runDemTest(run.params, run.geometry, run.protocol, run.settings, fb);
     EXPECT_TRUE(preset.test.quasiStatic);
     EXPECT_TRUE(preset.test.warnings.empty());
     ASSERT_TRUE(half.test.quasiStatic);

@@ -98,22 +98,11 @@ TEST(TriangleMesh, BendingWithMeshFixturesGivesTheAnalyticCylinderPeak) {
     // as 64-facet meshes. A facet is flat where the cylinder is curved (R* = r, not
     // r R/(r + R) at the contact), so the contacts are a little stiffer; the peak is a
     // property of the beam and must agree within 3 %.
-    ModelParameters m;
-    ParameterSet params = m.toParameterSet("study");
-    params.values.erase("local_damping");
-    SpecimenGeometry g;
-    g.length_m = 0.070;
-    g.radius_m = 3.5e-3;
-    SimulationProtocol p;
-    p.kind = TestKind::Bending;
-    p.span_m = 0.050;
-    DemRunSettings s;
-    s.preset = "coarse";
-    s.curvePoints = 200;
+    test::StudyBendingRun run = test::coarseStudyBending();
     NullFeedback fb;
-    const DemRunReport analytic = runDemTest(params, g, p, s, fb);
-    s.fixtures = "mesh";
-    const DemRunReport mesh = runDemTest(params, g, p, s, fb);
+    const DemRunReport analytic = runDemTest(run.params, run.geometry, run.protocol, run.settings, fb);
+    run.settings.fixtures = "mesh";
+    const DemRunReport mesh = runDemTest(run.params, run.geometry, run.protocol, run.settings, fb);
     EXPECT_TRUE(mesh.meshFixtures);
     EXPECT_TRUE(mesh.test.quasiStatic);
     std::printf("bending peak: analytic cylinders %.4f N, mesh cylinders %.4f N\n",
