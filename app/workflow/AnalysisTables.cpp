@@ -235,10 +235,12 @@ void writeStudyAnalysis(const StudyAnalysisResult& r, const std::filesystem::pat
     writeFileAtomically(out / "force_tests.csv", forceTestsCsv(r));
     writeFileAtomically(out / "moduli.csv", moduliCsv(r));
     writeFileAtomically(out / "groups.csv", groupsCsv(r));
-    json anova = json::array();
-    for (const auto& a : analysisToJson(r)["anova"]) anova.push_back(a);
-    writeFileAtomically(out / "anova.json", anova.dump(2) + "\n");
-    writeFileAtomically(out / "analysis.json", analysisToJson(r).dump(2) + "\n");
+    // One document, held by name: anova.json used to loop over
+    // analysisToJson(r)["anova"], a reference into a temporary destroyed
+    // before the loop ran (it wrote [] or worse; issue 16).
+    const json all = analysisToJson(r);
+    writeFileAtomically(out / "anova.json", all.at("anova").dump(2) + "\n");
+    writeFileAtomically(out / "analysis.json", all.dump(2) + "\n");
     writeFileAtomically(out / "summary.txt", analysisSummaryText(r));
 }
 
