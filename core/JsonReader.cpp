@@ -1,10 +1,26 @@
 #include "core/JsonReader.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab {
+
+namespace {
+// "a string \"x\"", "an array", ...: what was found, for "expected X, found Y".
+std::string found(const nlohmann::json& v) {
+    switch (v.type()) {
+        case nlohmann::json::value_t::string: return "the string " + quotedExcerpt(v.get_ref<const std::string&>());
+        case nlohmann::json::value_t::array: return "an array";
+        case nlohmann::json::value_t::object: return "an object";
+        case nlohmann::json::value_t::boolean: return v.get<bool>() ? "true" : "false";
+        case nlohmann::json::value_t::null: return "null";
+        default: return excerpt(v.dump());
+    }
+}
+}  // namespace
 
 JsonReader::JsonReader(const nlohmann::json& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {}
@@ -24,13 +40,13 @@ bool JsonReader::has(const std::string& key) const {
 }
 
 JsonReader JsonReader::at(const std::string& key) const {
-    if (!node_.is_object()) fail("", "expected an object");
+    if (!node_.is_object()) fail("", "expected an object, found " + found(node_));
     if (!node_.contains(key)) fail(key, "missing");
     return JsonReader(node_.at(key), file_, pathOf(key));
 }
 
 JsonReader JsonReader::at(std::size_t index) const {
-    if (!node_.is_array()) fail("", "expected an array");
+    if (!node_.is_array()) fail("", "expected an array, found " + found(node_));
     if (index >= node_.size()) fail("[" + std::to_string(index) + "]", "index out of range");
     return JsonReader(node_.at(index), file_, pathOf("[" + std::to_string(index) + "]"));
 }
@@ -42,7 +58,7 @@ std::size_t JsonReader::size() const {
 
 std::string JsonReader::string(const std::string& key) const {
     const JsonReader child = at(key);
-    if (!child.node_.is_string()) fail(key, "expected a string");
+    if (!child.node_.is_string()) fail(key, "expected a string, found " + found(child.node_));
     return child.node_.get<std::string>();
 }
 
@@ -52,7 +68,7 @@ std::string JsonReader::string(const std::string& key, const std::string& fallba
 
 double JsonReader::number(const std::string& key) const {
     const JsonReader child = at(key);
-    if (!child.node_.is_number()) fail(key, "expected a number");
+    if (!child.node_.is_number()) fail(key, "expected a number, found " + found(child.node_));
     const double v = child.node_.get<double>();
     if (!std::isfinite(v)) fail(key, "expected a finite number");
     return v;
@@ -65,7 +81,12 @@ std::optional<double> JsonReader::optionalNumber(const std::string& key) const {
 
 int JsonReader::integer(const std::string& key) const {
     const JsonReader child = at(key);
-    if (!child.node_.is_number_integer()) fail(key, "expected an integer");
+    if (!child.node_.is_number_integer()) fail(key, "expected an integer, found " + found(child.node_));
+    // An unsigned 2^63 or a 64-bit value is an integer too, but not an int.
+    if (child.node_.is_number_unsigned() ? child.node_.get<std::uint64_t>() > 2147483647u
+                                         : (child.node_.get<std::int64_t>() > 2147483647 ||
+                                            child.node_.get<std::int64_t>() < -2147483647 - 1))
+        fail(key, "integer out of range: " + excerpt(child.node_.dump()));
     return child.node_.get<int>();
 }
 
@@ -85,7 +106,35 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
         }
         std::string what = e.what();
         const auto pos = what.find("syntax error");
-        throw Error("invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)), file, line, column);
+        // nlohmann quotes the whole token it was reading ("last read: '...'"):
+        // a 10 MB string would be echoed whole.
+        throw Error("invalid JSON: " + excerpt(pos == std::string::npos ? what : what.substr(pos), 160), file, line,
+                    column);
+    } catch (const nlohmann::json::exception& e) {
+        // out_of_range.406 ("number overflow parsing '1e999'") and the like:
+        // not a syntax error, but the file is still what is wrong.
+        std::string what = e.what();
+        const auto close = what.find("] ");
+        if (close != std::string::npos) what = what.substr(close + 2);
+        // Point at the token it names ('1e999'), when it can be found.
+        int line = 0, column = 0;
+        const auto q1 = what.find('\''), q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
+        if (q2 != std::string::npos && q2 > q1 + 1) {
+            const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+            if (at != std::string::npos) {
+                line = 1;
+                column = 1;
+                for (std::size_t i = 0; i < at; ++i) {
+                    if (text[i] == '\n') {
+                        ++line;
+                        column = 1;
+                    } else {
+                        ++column;
+                    }
+                }
+            }
+        }
+        throw Error("invalid JSON: " + excerpt(what, 160), file, line, column);
     }
 }
 

@@ -120,6 +120,29 @@ ParameterSet parameterSetFromJson(const JsonReader& r) {
     return p;
 }
 
+// The stored results the analysis reads must have the types it expects: a
+// K of "x" or a `sections` of [1, 2] used to pass `study check`, and the
+// analysis then silently fell back to another K (issue 16).
+void checkResults(const JsonReader& results) {
+    if (!results.raw().is_object()) results.fail("", "expected an object of results by analysis name");
+    if (!results.has("sections")) return;
+    const JsonReader sections = results.at("sections");
+    if (!sections.raw().is_object())
+        results.fail("sections", "expected an object of section results keyed by specimen id or part:NAME");
+    for (auto it = sections.raw().begin(); it != sections.raw().end(); ++it) {
+        const JsonReader rec = sections.at(it.key());
+        if (!rec.raw().is_object()) sections.fail(it.key(), "expected an object (one section result)");
+        // K_thin is 0 for a compact section (no centre-line); the others are
+        // torsion constants of a real section and must be positive.
+        for (const char* key : {"K_mm4", "K_saint_venant_mm4", "K_thin_mm4", "J_mm4", "area_mm2"}) {
+            const auto v = rec.optionalNumber(key);
+            if (!v) continue;
+            const bool zeroAllowed = std::string(key) == "K_thin_mm4";
+            if (*v < 0 || (*v == 0 && !zeroAllowed)) rec.fail(key, zeroAllowed ? "must not be negative" : "must be positive");
+        }
+    }
+}
+
 }  // namespace
 
 json toJson(const Study& study) {
@@ -180,7 +203,10 @@ Study studyFromJson(const json& j, const std::string& file) {
         const JsonReader list = r.at("parameter_sets");
         for (std::size_t i = 0; i < list.size(); ++i) study.parameterSets.push_back(parameterSetFromJson(list.at(i)));
     }
-    if (r.has("results")) study.results = j.at("results");
+    if (r.has("results")) {
+        checkResults(r.at("results"));
+        study.results = j.at("results");
+    }
     return study;
 }
 

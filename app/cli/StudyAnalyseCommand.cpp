@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "app/workflow/StudyAnalysis.h"
+#include "core/Error.h"
 #include "core/StudyIO.h"
 
 namespace petiolab::app {
@@ -40,7 +41,19 @@ void addStudyAnalyseCommand(CLI::App& study, CliContext& ctx) {
         options.preferThinWall = args->preferThinWall;
         options.curve.fitModels = !args->noModels;
         ctx.feedback.setLabel("analysing " + std::to_string(s.tests.size()) + " tests");
+        if (s.tests.empty()) throw Error("the study has no tests to analyse", (args->folder / "study.json").string());
         const StudyAnalysisResult r = analyseStudy(s, options, ctx.feedback);
+        // A run that analysed nothing it was asked to is a failure, not an
+        // exit 0 with "90 could not be analysed" in a summary (issue 16); the
+        // earlier results folder is left as it was.
+        std::size_t analysed = 0;
+        for (const auto& t : r.tests) analysed += t.error.empty();
+        if (analysed == 0) {
+            for (std::size_t i = 0; i < r.tests.size() && i < 5; ++i)
+                ctx.feedback.warning(r.tests[i].testId + ": " + r.tests[i].error);
+            throw Error("none of the " + std::to_string(r.tests.size()) +
+                        " tests could be analysed (first errors above); nothing was written");
+        }
         const auto out = args->out.empty() ? args->folder / "analysis" : args->out;
         writeStudyAnalysis(r, out);
         if (args->json)

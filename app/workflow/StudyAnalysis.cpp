@@ -38,14 +38,19 @@ std::pair<std::optional<double>, KSource> torsionConstantFor(const Study& study,
                                                              const StudyAnalysisOptions& options,
                                                              const json& sections) {
     if (options.userK_mm4) return {*options.userK_mm4 * kMm4, KSource::User};
+    // Only positive, finite constants count (loadStudy has refused mistyped
+    // ones; a K_thin of 0 is a compact section's "no thin-wall K").
+    auto usable = [](const json& rec, const char* key) {
+        return rec.is_object() && rec.contains(key) && rec[key].is_number() && std::isfinite(rec[key].get<double>()) &&
+               rec[key].get<double>() > 0;
+    };
     auto fromRecord = [&](const json& rec) -> std::pair<std::optional<double>, KSource> {
-        const bool hasSv = rec.contains("K_saint_venant_mm4") && rec["K_saint_venant_mm4"].is_number();
-        const bool hasThin = rec.contains("K_thin_mm4") && rec["K_thin_mm4"].is_number();
+        const bool hasSv = usable(rec, "K_saint_venant_mm4");
+        const bool hasThin = usable(rec, "K_thin_mm4");
         if (hasSv && !(options.preferThinWall && hasThin))
             return {rec["K_saint_venant_mm4"].get<double>() * kMm4, KSource::SaintVenant};
         if (hasThin) return {rec["K_thin_mm4"].get<double>() * kMm4, KSource::ThinWall};
-        if (rec.contains("K_mm4") && rec["K_mm4"].is_number())
-            return {rec["K_mm4"].get<double>() * kMm4, KSource::StudyRecord};
+        if (usable(rec, "K_mm4")) return {rec["K_mm4"].get<double>() * kMm4, KSource::StudyRecord};
         return {std::nullopt, KSource::None};
     };
     // Trust order: the specimen's own section image, its own record, then a
