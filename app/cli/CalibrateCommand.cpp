@@ -1,5 +1,7 @@
 #include "app/cli/CalibrateCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -114,12 +116,14 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--holdout", o->holdout, "Held-out tests (kinds or <test>.<feature>)");
     cmd->add_option("--base", o->base, "Preset with every other model parameter");
     cmd->add_option("--preset", o->preset, "Resolution preset: coarse, default, fine");
-    cmd->add_option("--replicates", o->replicates, "Packing seeds per design point (pure error)");
-    cmd->add_option("--jobs", o->jobs, "Concurrent runs (default: cores)");
+    cmd->add_option("--replicates", o->replicates, "Packing seeds per design point (pure error)")
+        ->check(checks::integerBetween(1, 100));
+    cmd->add_option("--jobs", o->jobs, "Concurrent runs (default: cores)")->check(checks::integerBetween(0, 1024));
     cmd->add_option("--seed", o->seed, "Base seed");
     cmd->add_option("--radius-mm", o->radius_mm,
                     "Radius of the circular model section (mm); default: the equal-area circle of the study's "
-                    "section records");
+                    "section records")
+        ->check(checks::positive());
     cmd->add_option("--packing", o->packing,
                     "Specimen packing hcp|sc|random (default: the preset's); replicates need random, a lattice "
                     "does not change with the seed");

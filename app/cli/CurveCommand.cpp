@@ -1,5 +1,7 @@
 #include "app/cli/CurveCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -118,28 +120,32 @@ void addCurveCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<CurveCliOptions>();
     auto* cmd = app.add_subcommand("curve", "Analyse one test curve: linear slope, peak, failure, full-curve model fits");
     cmd->add_option("file", o->file, "Curve CSV (header with units, e.g. 'Angle (°)', 'Torque [N·mm]')")
-        ->required()
-        ->check(CLI::ExistingFile);
+        ->required();
     cmd->add_option("--kind", o->kind, "Test kind")->required()->check(CLI::IsMember({"torsion", "tension", "bending"}));
     cmd->add_flag("--json", o->json, "Print the features as JSON on stdout");
-    cmd->add_option("--length-mm", o->lengthMm, "Specimen length L (mm), for G = L b / K (torsion)");
-    cmd->add_option("--K-mm4", o->kMm4, "Torsion constant K (mm⁴), for G = L b / K (torsion)");
+    cmd->add_option("--length-mm", o->lengthMm, "Specimen length L (mm), for G = L b / K (torsion)")
+        ->check(checks::positive());
+    cmd->add_option("--K-mm4", o->kMm4, "Torsion constant K (mm⁴), for G = L b / K (torsion)")
+        ->check(checks::positive());
     cmd->add_option("--K-label", o->kLabel, "Which K was given: user, K_thin, K_saint_venant, J")->capture_default_str();
     cmd->add_option("--window-from", o->windowFrom,
-                    "Start of a user linear window: degrees for torsion, mm for tension/bending");
-    cmd->add_option("--window-to", o->windowTo, "End of the user linear window (same unit as --window-from)");
+                    "Start of a user linear window: degrees for torsion, mm for tension/bending")
+        ->check(checks::finite());
+    cmd->add_option("--window-to", o->windowTo, "End of the user linear window (same unit as --window-from)")
+        ->check(checks::finite());
     cmd->add_option("--drop-fraction", o->dropFraction, "Failure = a fall of this fraction of the peak")
+        ->check(checks::openBetween(0.0, 1.0))
         ->capture_default_str();
     cmd->add_flag("--no-models", o->noModels, "Skip the full-curve model fits");
     cmd->callback([o, &ctx] {
         const TestKind kind = parseTestKind(o->kind);
         if (o->windowFrom.has_value() != o->windowTo.has_value())
-            throw Error("give both --window-from and --window-to, or neither");
+            throw UsageError("give both --window-from and --window-to, or neither");
         if (kind != TestKind::Torsion && (o->lengthMm || o->kMm4))
-            throw Error("--length-mm and --K-mm4 apply to torsion curves only");
+            throw UsageError("--length-mm and --K-mm4 apply to torsion curves only");
         if (o->lengthMm.has_value() != o->kMm4.has_value())
-            throw Error("the torsional modulus needs both --length-mm and --K-mm4");
-        if (!(o->dropFraction > 0 && o->dropFraction < 1)) throw Error("--drop-fraction must lie in (0, 1)");
+            throw UsageError("the torsional modulus needs both --length-mm and --K-mm4");
+        if (!(o->dropFraction > 0 && o->dropFraction < 1)) throw UsageError("--drop-fraction must lie in (0, 1)");
 
         fitting::CurveAnalysisOptions opts;
         opts.fitModels = !o->noModels;

@@ -1,5 +1,7 @@
 #include "app/cli/DesignFileOptions.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -8,6 +10,10 @@
 #include "fitting/doe/ModelSpec.h"
 
 namespace petiolab::app {
+
+namespace {
+constexpr double kMaxResponseMagnitude = 1e150;
+}  // namespace
 
 std::vector<std::string> splitList(const std::string& text) {
     std::vector<std::string> out;
@@ -30,7 +36,8 @@ void addDesignFileOptions(CLI::App& cmd, DesignFileOptions& o, const std::string
                    "auto, linear, 2fi, quadratic or an explicit term list \"A + B + A:B + A^2\" (auto: quadratic "
                    "when every factor has 3+ levels, else linear)")
         ->capture_default_str();
-    cmd.add_option("--alpha-stated", o.statedAlpha, "Axial distance the design claims; checked against the data");
+    cmd.add_option("--alpha-stated", o.statedAlpha, "Axial distance the design claims; checked against the data")
+        ->check(checks::positive());
     cmd.add_flag("--json", o.json, "Machine-readable output on stdout");
 }
 
@@ -41,6 +48,17 @@ LoadedDesign loadAndFit(const DesignFileOptions& o, CliContext& ctx) {
     p.ignore = splitList(o.ignore);
     if (!o.coding.empty()) p.coding = fitting::FactorCoding::parseList(o.coding);
     fitting::DesignData data = fitting::DesignData::load(o.file, p);
+    // Sums of squares of responses beyond 1e150 overflow a double: the fit
+    // then "succeeds" with an all-null ANOVA (issue 16). Refuse, naming the
+    // column, and say what to do.
+    for (Eigen::Index i = 0; i < data.response.size(); ++i)
+        if (!(std::abs(data.response(i)) <= kMaxResponseMagnitude)) {
+            std::ostringstream v;
+            v << data.response(i);
+            throw Error("response '" + data.responseName + "' holds " + v.str() + " (run " + std::to_string(i + 1) +
+                            "): values beyond 1e150 overflow the sums of squares; rescale the column (other units)",
+                        o.file.string());
+        }
     fitting::DesignCheckParams cp;
     cp.statedAlpha = o.statedAlpha;
     fitting::DesignCheck check = fitting::DesignCheck::of(data, cp);

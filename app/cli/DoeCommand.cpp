@@ -1,5 +1,7 @@
 #include "app/cli/DoeCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <cmath>
 #include <memory>
 #include <ostream>
@@ -42,8 +44,18 @@ int log2Exact(int n) {
     return (1 << p) == n ? p : -1;
 }
 
+// A full 2^k cube of 25 factors has 33 million runs: refuse it before the
+// design is built instead of filling the memory.
+constexpr int kMaxCubeExponent = 20;
+void checkCubeSize(int factors, int fraction) {
+    if (factors - fraction > kMaxCubeExponent)
+        throw UsageError("a 2^" + std::to_string(factors - fraction) + " cube has " +
+                         std::to_string(1LL << (factors - fraction)) + " runs; the limit is 2^" +
+                         std::to_string(kMaxCubeExponent) + ": give --runs or --generators for a fraction");
+}
+
 fitting::Design build(const DoeCliOptions& o) {
-    if (o.factors < 1) throw Error("--factors must be at least 1");
+    if (o.factors < 1) throw UsageError("--factors must be at least 1");
     if (o.type == "pb") {
         fitting::PlackettBurmanParams p;
         p.factors = o.factors;
@@ -73,6 +85,7 @@ fitting::Design build(const DoeCliOptions& o) {
         if (!p.generators.empty() && o.runs == 0) p.fraction = static_cast<int>(p.generators.size());
         p.minResolution = o.resolution;
         p.centerPoints = std::max(0, o.center);
+        checkCubeSize(o.factors, p.fraction);
         return fitting::twoLevelFactorial(p);
     }
     if (o.type == "ccd") {
@@ -87,6 +100,7 @@ fitting::Design build(const DoeCliOptions& o) {
             if (base < 0) throw Error("--runs does not match a CCD of 2^(k-p) + 2k + centre runs");
             p.fraction = o.factors - base;
         }
+        checkCubeSize(o.factors, p.fraction);
         return fitting::centralComposite(p);
     }
     if (o.type == "bbd") {
@@ -104,19 +118,22 @@ void addDoeCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<DoeCliOptions>();
     auto* cmd = app.add_subcommand("doe", "Generate a design: Plackett-Burman, factorial, central composite, Box-Behnken");
     cmd->add_option("type", o->type, "pb, factorial, ccd or bbd")->required()->check(CLI::IsMember({"pb", "factorial", "ccd", "bbd"}));
-    cmd->add_option("--factors", o->factors, "Number of factors")->required();
-    cmd->add_option("--runs", o->runs, "Runs (pb: 8/12/16/20/24; factorial: 2^(k-p) for a fraction)");
+    cmd->add_option("--factors", o->factors, "Number of factors")->required()->check(checks::integerBetween(1, 30));
+    cmd->add_option("--runs", o->runs, "Runs (pb: 8/12/16/20/24; factorial: 2^(k-p) for a fraction)")
+        ->check(checks::integerBetween(0, 1 << 20));
     cmd->add_option("--alpha", o->alpha, "CCD axial distance: rotatable, orthogonal, face, spherical or a number")
         ->capture_default_str();
     cmd->add_option("--variant", o->variant, "CCD: circumscribed, inscribed or face")
         ->check(CLI::IsMember({"circumscribed", "inscribed", "face"}))
         ->capture_default_str();
-    cmd->add_option("--center", o->center, "Centre points (default: ccd 6, bbd 3, others 0)");
+    cmd->add_option("--center", o->center, "Centre points (default: ccd 6, bbd 3, others 0)")
+        ->check(checks::integerBetween(0, 10000));
     cmd->add_option("--names", o->names, "Factor names, comma-separated");
-    cmd->add_option("--low", o->low, "Actual low levels, comma-separated")->delimiter(',');
-    cmd->add_option("--high", o->high, "Actual high levels, comma-separated")->delimiter(',');
+    cmd->add_option("--low", o->low, "Actual low levels, comma-separated")->delimiter(',')->check(checks::finite());
+    cmd->add_option("--high", o->high, "Actual high levels, comma-separated")->delimiter(',')->check(checks::finite());
     cmd->add_option("--generators", o->generators, "Fraction generators, e.g. E=ABCD,F=ABC");
-    cmd->add_option("--resolution", o->resolution, "Refuse a fraction below this resolution");
+    cmd->add_option("--resolution", o->resolution, "Refuse a fraction below this resolution")
+        ->check(checks::integerBetween(0, 30));
     cmd->add_flag("--foldover", o->foldOver, "Plackett-Burman: append the fold-over");
     cmd->add_option("--seed", o->seed, "Randomise the run order with this seed (0: standard order)");
     cmd->add_option("--csv", o->csv, "Write the design to this CSV file (run order)");

@@ -1,5 +1,7 @@
 #include "app/cli/OptimiseCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -33,14 +35,18 @@ void addOptimiseCommand(CLI::App& app, CliContext& ctx) {
     auto* cmd = app.add_subcommand("optimise", "Find the optima or the target solutions of a fitted response surface");
     cmd->alias("optimize");
     addDesignFileOptions(*cmd, o->file, "auto");
-    cmd->add_option("--target", o->target, "Response value to hit (e.g. 0 for a relative error)");
+    cmd->add_option("--target", o->target, "Response value to hit (e.g. 0 for a relative error)")
+        ->check(checks::finite());
     cmd->add_option("--goal", o->goal, "max, min or target (default: target when --target is given)")
         ->check(CLI::IsMember({"max", "min", "target"}));
     cmd->add_option("--bounds", o->bounds, "coded (the box |x| <= 1) or sphere")
         ->check(CLI::IsMember({"coded", "sphere"}))
         ->capture_default_str();
-    cmd->add_option("--radius", o->radius, "Sphere radius in coded units (default: the design's axial distance)");
-    cmd->add_option("--starts", o->starts, "Random starts besides the 3^k grid")->capture_default_str();
+    cmd->add_option("--radius", o->radius, "Sphere radius in coded units (default: the design's axial distance)")
+        ->check(checks::positive());
+    cmd->add_option("--starts", o->starts, "Random starts besides the 3^k grid")
+        ->check(checks::integerBetween(0, 100000))
+        ->capture_default_str();
     cmd->add_option("--seed", o->seed, "Seed of the random starts")->capture_default_str();
     cmd->callback([o, &ctx] {
         const LoadedDesign d = loadAndFit(o->file, ctx);

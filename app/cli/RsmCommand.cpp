@@ -1,5 +1,7 @@
 #include "app/cli/RsmCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -100,6 +102,7 @@ void addRsmCommand(CLI::App& app, CliContext& ctx) {
         ->check(CLI::IsMember({"sequential", "partial"}))
         ->capture_default_str();
     cmd->add_option("--confidence", o->file.confidence, "Confidence level of the coefficient intervals")
+        ->check(checks::openBetween(0.0, 1.0))
         ->capture_default_str();
     cmd->callback([o, &ctx] {
         const LoadedDesign d = loadAndFit(o->file, ctx);

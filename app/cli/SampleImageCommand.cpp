@@ -1,5 +1,8 @@
 #include "app/cli/SampleImageCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
+#include "core/Excerpt.h"
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -33,11 +36,20 @@ cv::Size parseSize(const std::string& text) {
             size_t a = 0, b = 0;
             const int w = std::stoi(text.substr(0, x), &a);
             const int h = std::stoi(text.substr(x + 1), &b);
-            if (a == x && b == text.size() - x - 1) return {w, h};
+            if (a == x && b == text.size() - x - 1) {
+                // The generator draws every pixel several times: a size beyond
+                // 16k per side would be a typo and minutes of work.
+                if (w < 64 || h < 64 || w > 16384 || h > 16384)
+                    throw UsageError("--size: each side must lie in [64, 16384] px, got " + std::to_string(w) + "x" +
+                                     std::to_string(h));
+                return {w, h};
+            }
         }
+    } catch (const UsageError&) {
+        throw;
     } catch (...) {
     }
-    throw Error("--size must look like 1280x960, got '" + text + "'");
+    throw UsageError("--size must look like 1280x960, got " + quotedExcerpt(text));
 }
 
 }  // namespace
@@ -52,10 +64,12 @@ void addSampleImageCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--size", o->size, "Image size WxH in pixels")->capture_default_str();
     cmd->add_option("--seed", o->seed, "Random seed; the same seed gives the same image")->capture_default_str();
     cmd->add_option("--bit-depth", o->bitDepth, "8 or 16")->check(CLI::IsMember({8, 16}))->capture_default_str();
-    cmd->add_option("--pixel-size-um", o->pixelSizeUm, "Pixel size in µm (default: the section fills the frame)");
-    cmd->add_option("--rotation-deg", o->rotationDeg, "Rotation of the section, counter-clockwise");
+    cmd->add_option("--pixel-size-um", o->pixelSizeUm, "Pixel size in µm (default: the section fills the frame)")
+        ->check(checks::positive());
+    cmd->add_option("--rotation-deg", o->rotationDeg, "Rotation of the section, counter-clockwise")
+        ->check(checks::between(-3600.0, 3600.0));
     cmd->add_option("--bundle-ratio", o->bundleRatio, "Bundle area ratio to draw (default: the part's)")
-        ->check(CLI::Range(0.0, 0.9));
+        ->check(checks::between(0.0, 0.9));
     cmd->add_flag("--no-data-bar", o->noDataBar, "Leave out the SEM data bar");
     cmd->add_flag("--json", o->json, "Print the ground truth as JSON on stdout");
     cmd->callback([o, &ctx] {

@@ -1,5 +1,7 @@
 #include "app/cli/SectionCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <filesystem>
 #include <iomanip>
 #include <memory>
@@ -72,16 +74,19 @@ void addSectionCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<SectionCliOptions>();
     auto* cmd = app.add_subcommand("section", "Analyse SEM cross-section images: geometry, bundles, centre-line, torsion constants");
     cmd->add_option("images", o->images, "Image files (TIFF, PNG, JPEG, BMP)")->required();
-    cmd->add_option("--pixel-size-um", o->pixelSizeUm, "Pixel size in µm (overrides vendor metadata)");
+    cmd->add_option("--pixel-size-um", o->pixelSizeUm, "Pixel size in µm (overrides vendor metadata)")
+        ->check(checks::positive());
     cmd->add_option("--bundles", o->bundles, "Vascular bundles are brighter or darker than the parenchyma")
         ->check(CLI::IsMember({"brighter", "darker"}))
         ->capture_default_str();
     cmd->add_option("--polarity", o->polarity, "The section is brighter or darker than its background, or auto")
         ->check(CLI::IsMember({"auto", "brighter", "darker"}))
         ->capture_default_str();
-    cmd->add_option("--threshold", o->threshold, "Section threshold in the image's grey levels (default: Otsu)");
-    cmd->add_option("--min-bundle-area-um2", o->minBundleAreaUm2, "Smaller bundle candidates are noise (µm²)");
-    cmd->add_option("--page", o->page, "TIFF page to analyse (0-based)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threshold", o->threshold, "Section threshold in the image's grey levels (default: Otsu)")
+        ->check(checks::between(0.0, 65535.0));
+    cmd->add_option("--min-bundle-area-um2", o->minBundleAreaUm2, "Smaller bundle candidates are noise (µm²)")
+        ->check(checks::nonNegative());
+    cmd->add_option("--page", o->page, "TIFF page to analyse (0-based)")->check(checks::integerBetween(0, 65535));
     cmd->add_option("--overlay", o->overlay, "Write an overlay PNG (OUT_<image>.png for several images)");
     cmd->add_option("--csv", o->csv, "Write one CSV row per image");
     cmd->add_flag("--json", o->json, "Print a JSON array, one object per image, on stdout");

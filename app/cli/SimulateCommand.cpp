@@ -1,5 +1,7 @@
 #include "app/cli/SimulateCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <memory>
 #include <numbers>
 #include <ostream>
@@ -59,8 +61,8 @@ std::vector<std::pair<double, double>> readSection(const std::string& file) {
 
 void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     if (o.paramsFile.empty() == o.preset.empty())
-        throw Error("give exactly one of --params FILE.json or --preset NAME");
-    if (o.radius_mm > 0 && !o.sectionFile.empty()) throw Error("give either --radius-mm or --section, not both");
+        throw UsageError("give exactly one of --params FILE.json or --preset NAME");
+    if (o.radius_mm > 0 && !o.sectionFile.empty()) throw UsageError("give either --radius-mm or --section, not both");
     const ParameterSet params = o.paramsFile.empty() ? sim::loadPreset(o.preset) : sim::readParameterSetFile(o.paramsFile);
 
     SpecimenGeometry g;
@@ -91,7 +93,7 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     s.threads = o.threads;
     s.outDir = o.out;
     s.vtkEvery = o.vtkEvery;
-    if (o.vtkEvery > 0 && o.out.empty()) throw Error("--vtk-every needs --out DIR");
+    if (o.vtkEvery > 0 && o.out.empty()) throw UsageError("--vtk-every needs --out DIR");
 
     ctx.feedback.setLabel("simulate " + o.test);
     const sim::DemRunReport r = sim::runDemTest(params, g, p, s, ctx.feedback);
@@ -141,28 +143,38 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--test", o->test, "tension | torsion | bending")->required();
     cmd->add_option("--params", o->paramsFile, "Parameter set JSON {name, values, options}");
     cmd->add_option("--preset", o->preset, "Shipped parameter preset (resources/presets), e.g. study-calibrated");
-    cmd->add_option("--radius-mm", o->radius_mm, "Radius of the circular model section (mm; default 3.5)");
+    cmd->add_option("--radius-mm", o->radius_mm, "Radius of the circular model section (mm; default 3.5)")
+        ->check(checks::positive());
     cmd->add_option("--section", o->sectionFile, "Section JSON {\"polygon_mm\": [[y, z], ...]} instead of a circle");
-    cmd->add_option("--length-mm", o->length_mm, "Specimen length (mm)")->capture_default_str();
-    cmd->add_option("--resolution-mm", o->resolution_mm, "Particle diameter (mm; default from --quality)");
+    cmd->add_option("--length-mm", o->length_mm, "Specimen length (mm)")
+        ->check(checks::positive())
+        ->capture_default_str();
+    cmd->add_option("--resolution-mm", o->resolution_mm, "Particle diameter (mm; default from --quality)")
+        ->check(checks::positive());
     cmd->add_option("--speed", o->speed, "Lab loading speed: mm/s (tension, bending) or deg/min (torsion); "
-                                         "default the study's 0.05 mm/s, 360 deg/min, 5 mm/s");
-    cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->capture_default_str();
-    cmd->add_option("--end", o->end, "Stop after this displacement (mm) or angle (deg)");
+                                         "default the study's 0.05 mm/s, 360 deg/min, 5 mm/s")
+        ->check(checks::positive());
+    cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->check(checks::positive())->capture_default_str();
+    cmd->add_option("--end", o->end, "Stop after this displacement (mm) or angle (deg)")
+        ->check(checks::positive());
     cmd->add_option("--direction", o->direction, "Torsion direction: left | right")->capture_default_str();
-    cmd->add_option("--speedup", o->speedup, "Simulated / lab speed (default: from --quality)");
+    cmd->add_option("--speedup", o->speedup, "Simulated / lab speed (default: from --quality)")
+        ->check(checks::positive());
     cmd->add_option("--ramp", o->ramp,
                     "Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start)")
-        ->check(CLI::Range(0.0, 0.95))
+        ->check(checks::between(0.0, 0.95))
         ->capture_default_str();
-    cmd->add_option("--mass-scale", o->massScale, "Mass scaling factor (>= 1)");
+    cmd->add_option("--mass-scale", o->massScale, "Mass scaling factor (>= 1)")->check(checks::atLeast(1.0));
     cmd->add_option("--quality", o->quality, "Resolution preset: coarse | default | fine")->capture_default_str();
     cmd->add_option("--packing", o->packing, "hcp | sc | random (default hcp)");
     cmd->add_option("--fixtures", o->fixtures, "Bending supports and indenter: analytic | mesh (triangle-mesh cylinders)")
         ->capture_default_str();
     cmd->add_option("--seed", o->seed, "Seed of the random packing")->capture_default_str();
-    cmd->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
-    cmd->add_option("--vtk-every", o->vtkEvery, "Write a VTK frame every N steps (needs --out)");
+    cmd->add_option("--threads", o->threads, "OpenMP threads")
+        ->check(checks::integerBetween(1, 1024))
+        ->capture_default_str();
+    cmd->add_option("--vtk-every", o->vtkEvery, "Write a VTK frame every N steps (needs --out)")
+        ->check(checks::integerBetween(0, 1000000000));
     cmd->add_option("--out", o->out, "Folder for the curve CSV, summary JSON, bond breaks and VTK");
     cmd->add_flag("--json", o->json, "Print the summary JSON on stdout");
     cmd->callback([o, &ctx] { runSimulate(*o, ctx); });

@@ -1,5 +1,8 @@
 #include "app/cli/SteepestCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
+#include "core/Excerpt.h"
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -28,21 +31,18 @@ void addSteepestCommand(CLI::App& app, CliContext& ctx) {
     auto* cmd = app.add_subcommand("steepest", "Path of steepest ascent or descent from a first-order model");
     addDesignFileOptions(*cmd, o->file, "linear");
     cmd->add_option("--step", o->step, "FACTOR:STEP, the step of one factor in its actual units")->required();
-    cmd->add_option("--steps", o->steps, "Number of steps")->capture_default_str();
+    cmd->add_option("--steps", o->steps, "Number of steps")->check(checks::integerBetween(1, 10000))->capture_default_str();
     cmd->add_flag("--descent", o->descent, "Steepest descent instead of ascent");
     cmd->callback([o, &ctx] {
         const auto colon = o->step.rfind(':');
         if (colon == std::string::npos || colon == 0)
-            throw Error("--step '" + o->step + "': expected FACTOR:STEP, e.g. time:5");
+            throw UsageError("--step " + quotedExcerpt(o->step) + ": expected FACTOR:STEP, e.g. time:5");
         fitting::SteepestParams p;
         p.baseFactor = o->step.substr(0, colon);
-        try {
-            std::size_t used = 0;
-            p.baseStep = std::stod(o->step.substr(colon + 1), &used);
-            if (used != o->step.size() - colon - 1) throw std::invalid_argument(o->step);
-        } catch (const std::exception&) {
-            throw Error("--step '" + o->step + "': the step is not a number");
-        }
+        std::string why;
+        if (!checks::parseFinite(o->step.substr(colon + 1), p.baseStep, why))
+            throw UsageError("--step: expected FACTOR:STEP with a finite step, got " + why);
+        if (p.baseStep == 0.0) throw UsageError("--step: the step must not be 0");
         p.steps = o->steps;
         p.ascent = !o->descent;
         const LoadedDesign d = loadAndFit(o->file, ctx);

@@ -1,5 +1,7 @@
 #include "app/cli/StudyAnalyseCommand.h"
 
+#include "app/cli/OptionChecks.h"
+#include "app/cli/UsageError.h"
 #include <memory>
 #include <ostream>
 
@@ -30,7 +32,7 @@ void addStudyAnalyseCommand(CLI::App& study, CliContext& ctx) {
     cmd->add_option("--out", args->out, "Folder for the CSV/JSON results and summary.txt (default: STUDY/analysis)");
     cmd->add_flag("--json", args->json, "Print the full analysis as JSON on stdout");
     cmd->add_option("--K-mm4", args->K_mm4, "Torsion constant K (mm⁴) for every specimen, overriding section results")
-        ->check(CLI::PositiveNumber);
+        ->check(checks::positive());
     cmd->add_flag("--prefer-thin-wall", args->preferThinWall, "Use K_thin = U t³/3 rather than the Saint-Venant K");
     cmd->add_flag("--no-models", args->noModels, "Skip the full-curve model fits (faster)");
     cmd->callback([args, &ctx] {

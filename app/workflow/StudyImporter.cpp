@@ -2,6 +2,8 @@
 
 #include <map>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
@@ -39,12 +41,39 @@ struct RowReader {
     }
 };
 
-// Copies a file into the study, atomically; returns its path relative to it.
-std::string copyInto(const fs::path& source, const fs::path& studyFolder, const std::string& sub) {
-    const fs::path rel = fs::path(sub) / source.filename();
-    writeFileAtomically(studyFolder / rel, readFile(source));
-    return rel.generic_string();
-}
+// The files an import copies into the study. They are copied only once every
+// row has been read and checked, so a refused table leaves no half-filled
+// study folder; two sources of the same name get distinct names.
+class PendingCopies {
+public:
+    // Returns the path the copy will have, relative to the study.
+    std::string add(const fs::path& source, const std::string& sub) {
+        const fs::path canonical = fs::weakly_canonical(source);
+        if (auto it = bySource_.find(canonical.string() + "\n" + sub); it != bySource_.end()) return it->second;
+        std::string rel = (fs::path(sub) / source.filename()).generic_string();
+        for (int n = 2; taken_.count(rel); ++n)
+            rel = (fs::path(sub) / (source.stem().string() + "-" + std::to_string(n) + source.extension().string()))
+                      .generic_string();
+        taken_.insert(rel);
+        bySource_[canonical.string() + "\n" + sub] = rel;
+        copies_.emplace_back(source, rel);
+        return rel;
+    }
+    // A companion (a vendor sidecar) that must keep its image's stem.
+    void addBeside(const fs::path& source, const std::string& imageRel) {
+        fs::path rel = fs::path(imageRel);
+        rel.replace_extension(source.extension());
+        copies_.emplace_back(source, rel.generic_string());
+    }
+    void run(const fs::path& studyFolder) const {
+        for (const auto& [source, rel] : copies_) writeFileAtomically(studyFolder / rel, readFile(source));
+    }
+
+private:
+    std::map<std::string, std::string> bySource_;
+    std::set<std::string> taken_;
+    std::vector<std::pair<fs::path, std::string>> copies_;
+};
 
 }  // namespace
 
@@ -63,6 +92,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
     study.folder = options.outFolder;
     study.title = options.title.empty() ? options.table.stem().string() : options.title;
 
+    PendingCopies copies;
     std::map<std::string, std::size_t> specimenIndex;
     std::map<std::string, int> testsPerSpecimen;
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -125,7 +155,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
             const fs::path source = base / curveFile;
             if (!fs::exists(source)) row.fail("curve_file", "curve file not found: " + source.string());
             test.curve = readCurveCsv(source, test.kind);  // validate before copying
-            test.curveFile = copyInto(source, study.folder, "curves");
+            test.curveFile = copies.add(source, "curves");
         } else {
             result.warnings.push_back(test.id + ": no curve file");
         }
@@ -139,18 +169,30 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
                 ImageRecord image;
                 image.id = sp.id + "-image" + (study.images.empty() ? "" : "-" + std::to_string(study.images.size() + 1));
                 image.specimenId = sp.id;
-                image.file = copyInto(source, study.folder, "images");
+                image.file = copies.add(source, "images");
                 // Vendor sidecars travel with their image (Hitachi .txt).
                 for (const char* ext : {".txt", ".TXT"}) {
                     fs::path sidecar = source;
                     sidecar.replace_extension(ext);
-                    if (fs::exists(sidecar)) copyInto(sidecar, study.folder, "images");
+                    if (fs::is_regular_file(sidecar)) copies.addBeside(sidecar, image.file);
                 }
                 study.images.push_back(image);
             }
         }
+        // A torsion test without the specimen length gives no modulus; the
+        // import used to accept it and leave `study check` to find the errors.
+        if (test.kind == TestKind::Torsion && !study.specimens[specimenIndex[sp.id]].length_m && !sp.length_m) {
+            if (!table.column("length_mm"))
+                throw Error("missing column 'length_mm': torsion tests need the specimen length (mm) for the "
+                            "modulus G = L b / K (nothing was imported)",
+                            table.file, 1);
+            row.fail("length_mm", "torsion test of specimen '" + sp.id + "' without length_mm (nothing was imported)");
+        }
+        if (sp.length_m && !study.specimens[specimenIndex[sp.id]].length_m)
+            study.specimens[specimenIndex[sp.id]].length_m = sp.length_m;
         study.tests.push_back(std::move(test));
     }
+    copies.run(study.folder);
     saveStudy(study);
     return result;
 }

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "app/workflow/StudyChecker.h"
 #include "app/workflow/StudyImporter.h"
 #include "core/AtomicFile.h"
@@ -55,9 +57,9 @@ TEST(StudyImport, BuildsStudyFromTable) {
 TEST(StudyImport, BadCellNamesLineAndColumn) {
     const fs::path d = labFolder("bad");
     writeFileAtomically(d / "specimens.csv",
-                        "id,part,test,speed,speed_unit,curve_file\n"
-                        "P1,tip,torsion,360,°/min,raw/t1.csv\n"
-                        "P2,tip,compression,1,mm/s,raw/b1.csv\n");
+                        "id,part,test,speed,speed_unit,curve_file,length_mm\n"
+                        "P1,tip,torsion,360,°/min,raw/t1.csv,70\n"
+                        "P2,tip,compression,1,mm/s,raw/b1.csv,70\n");
     try {
         importStudyTable({d / "specimens.csv", d / "study", "", false});
         FAIL();
@@ -89,8 +91,16 @@ TEST(StudyImport, RefusesToOverwriteExistingStudy) {
 
 TEST(StudyCheck, ListsEveryProblem) {
     const fs::path d = labFolder("check");
-    writeFileAtomically(d / "specimens.csv", "id,part,test,curve_file\nP1,tip,torsion,raw/t1.csv\nP2,end,torsion,raw/t2.csv\n");
+    writeFileAtomically(d / "specimens.csv",
+                        "id,part,test,curve_file,length_mm\nP1,tip,torsion,raw/t1.csv,70\nP2,end,torsion,raw/t2.csv,70\n");
     importStudyTable({d / "specimens.csv", d / "study", "", false});
+    // The import refuses torsion tests without a length (issue 16); a study
+    // edited by hand can still lack one, and the check must say so.
+    {
+        nlohmann::json j = nlohmann::json::parse(readFile(d / "study" / "study.json"));
+        for (auto& sp : j["specimens"]) sp.erase("length_mm");
+        writeFileAtomically(d / "study" / "study.json", j.dump(2));
+    }
     // Break one curve after import, so the check has two kinds of error.
     writeFileAtomically(d / "study" / "curves" / "t2.csv", "Angle (°),Torque (N·mm)\n0,0\n1,x\n2,2\n");
     const auto report = checkStudy(d / "study");
