@@ -1,5 +1,6 @@
 #include "core/AtomicFile.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -40,15 +41,52 @@ void writeFileAtomically(const fs::path& target, std::string_view content) {
     }
 }
 
-std::string readFile(const fs::path& path) {
+void requireRegularFile(const fs::path& path) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw Error("file not found", path.string());
-    if (fs::is_directory(path, ec)) throw Error("expected a file, found a folder", path.string());
+    const fs::file_status st = fs::status(path, ec);  // follows symlinks
+    if (ec || !fs::exists(st)) throw Error("file not found", path.string());
+    if (fs::is_directory(st)) throw Error("expected a file, found a folder", path.string());
+    if (!fs::is_regular_file(st))
+        throw Error("not a regular file (a device, FIFO or socket): only regular files are read", path.string());
+}
+
+namespace {
+std::string mebibytes(std::uintmax_t bytes) {
+    std::ostringstream s;
+    s.precision(3);
+    s << static_cast<double>(bytes) / (1024.0 * 1024.0) << " MiB";
+    return s.str();
+}
+}  // namespace
+
+std::string readFile(const fs::path& path, std::uintmax_t maxBytes) {
+    requireRegularFile(path);
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > maxBytes)
+        throw Error("the file is " + mebibytes(size) + ", over the limit of " + mebibytes(maxBytes) +
+                        " for this kind of file",
+                    path.string());
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot open for reading", path.string());
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    // Read at most maxBytes + 1 whatever the size said: a file that grows
+    // while it is read stops at the limit too.
+    std::string out;
+    out.resize(static_cast<std::size_t>(std::min<std::uintmax_t>(ec ? 0 : size, maxBytes)));
+    in.read(out.data(), static_cast<std::streamsize>(out.size()));
+    out.resize(static_cast<std::size_t>(in.gcount()));
+    char buf[65536];
+    while (in) {
+        in.read(buf, sizeof buf);
+        out.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (out.size() > maxBytes)
+            throw Error("the file is over the limit of " + mebibytes(maxBytes) + " for this kind of file",
+                        path.string());
+    }
+    if (in.bad()) throw Error("read failed", path.string());
+    return out;
 }
+
+std::string readTextFile(const fs::path& path) { return readFile(path, kMaxTextFileBytes); }
 
 }  // namespace petiolab

@@ -9,6 +9,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "core/TextEncoding.h"
 
 namespace petiolab {
@@ -66,7 +67,7 @@ bool parseNumber(std::string cell, char decimalMark, double& value, std::string&
     }
     if (decimalMark == ',') {
         if (cell.find('.') != std::string::npos && cell.find(',') != std::string::npos) {
-            reason = "'" + cell + "' mixes '.' and ',' (thousands separators are not supported)";
+            reason = "'" + excerpt(cell) + "' mixes '.' and ',' (thousands separators are not supported)";
             return false;
         }
         std::replace(cell.begin(), cell.end(), ',', '.');
@@ -76,11 +77,11 @@ bool parseNumber(std::string cell, char decimalMark, double& value, std::string&
     if (*begin == '+') ++begin;
     const auto [ptr, ec] = std::from_chars(begin, end, value);
     if (ec != std::errc() || ptr != end) {
-        reason = "expected a number, found '" + cell + "'";
+        reason = "expected a number, found '" + excerpt(cell) + "'";
         return false;
     }
     if (!std::isfinite(value)) {
-        reason = "'" + cell + "' is not a finite number";
+        reason = "'" + excerpt(cell) + "' is not a finite number";
         return false;
     }
     return true;
@@ -223,7 +224,7 @@ CsvTable parseCsvTable(const std::string& rawContent, const std::string& file, c
             double value = 0.0;
             std::string why;
             if (!parseNumber(fields[c], table.decimalMark, value, why))
-                throw Error(why + " in column '" + table.columns[c].header + "'", file, lineNo, static_cast<int>(c + 1));
+                throw Error(why + " in column '" + excerpt(table.columns[c].header) + "'", file, lineNo, static_cast<int>(c + 1));
             table.values[c].push_back(value);
         }
         table.lineOfRow.push_back(lineNo);
@@ -240,7 +241,7 @@ CsvTable readCsvTable(const std::filesystem::path& path, const CsvReadOptions& o
         throw Error("file is " + std::to_string(size / (1024 * 1024)) + " MiB, above the limit of " +
                         std::to_string(options.maxBytes / (1024 * 1024)) + " MiB for a curve file",
                     path.string());
-    return parseCsvTable(readFile(path), path.string(), options);
+    return parseCsvTable(readTextFile(path), path.string(), options);
 }
 
 Curve curveFromTable(const CsvTable& table, TestKind kind) {
@@ -262,14 +263,14 @@ Curve curveFromTable(const CsvTable& table, TestKind kind) {
     auto axisOf = [&](int c, Dimension expected) {
         const CsvColumn& col = table.columns[static_cast<std::size_t>(c)];
         if (col.unitText.empty())
-            throw Error("column '" + col.header + "' has no unit; write it in the header, e.g. '" + col.header +
+            throw Error("column '" + excerpt(col.header) + "' has no unit; write it in the header, e.g. '" + excerpt(col.header) +
                             " (" + (expected == Dimension::Angle ? "°" : expected == Dimension::Torque ? "N·mm" : expected == Dimension::Force ? "N" : "mm") + ")'",
                         table.file, 1, c + 1);
         const auto unit = tryParseUnit(col.unitText);
         if (!unit)
-            throw Error("unknown unit '" + col.unitText + "' in column '" + col.header + "'", table.file, 1, c + 1);
+            throw Error("unknown unit '" + excerpt(col.unitText) + "' in column '" + excerpt(col.header) + "'", table.file, 1, c + 1);
         if (unit->dimension != expected)
-            throw Error("column '" + col.header + "' is in " + unit->symbol + " (" + dimensionName(unit->dimension) +
+            throw Error("column '" + excerpt(col.header) + "' is in " + unit->symbol + " (" + dimensionName(unit->dimension) +
                             "), expected a unit of " + dimensionName(expected),
                         table.file, 1, c + 1);
         return std::make_pair(Axis{col.quantity, expected, unit->symbol}, *unit);
@@ -289,20 +290,33 @@ Curve curveFromTable(const CsvTable& table, TestKind kind) {
     curve.x.reserve(xs.size());
     curve.y.reserve(ys.size());
     // The abscissa of a test runs one way. Torsion curves may run to negative
-    // angles (left-handed): the direction is taken from the data.
-    const double direction = (xs.back() - xs.front()) < 0 ? -1.0 : 1.0;
+    // angles (left-handed): the direction is the data's first step, so the
+    // error lands on the first reversal and says which way was expected (the
+    // first and last values used to decide, and a growing column could be
+    // told it "runs backwards" when it only fell at its end).
+    double direction = 0.0;
+    for (std::size_t i = 1; i < xs.size() && direction == 0.0; ++i)
+        if (xs[i] != xs[i - 1]) direction = xs[i] > xs[i - 1] ? 1.0 : -1.0;
+    if (direction == 0.0) direction = 1.0;
+    auto number = [](double v) {
+        std::ostringstream s;
+        s.precision(10);
+        s << v;
+        return s.str();
+    };
     for (std::size_t i = 0; i < xs.size(); ++i) {
         if (i > 0) {
             const double step = (xs[i] - xs[i - 1]) * direction;
             if (step < 0)
-                throw Error("'" + table.columns[static_cast<std::size_t>(xc)].header + "' runs backwards (" +
-                                std::to_string(xs[i - 1]) + " then " + std::to_string(xs[i]) +
-                                "); expected values that only grow",
+                throw Error("'" + excerpt(table.columns[static_cast<std::size_t>(xc)].header) + "' turns back (" +
+                                number(xs[i - 1]) + " then " + number(xs[i]) + ") after " +
+                                (direction > 0 ? "growing" : "falling") + " from " + number(xs.front()) +
+                                ": expected values that only " + (direction > 0 ? "grow" : "fall"),
                             table.file, table.lineOfRow[i], xc + 1);
             if (step == 0)
-                throw Error("'" + table.columns[static_cast<std::size_t>(xc)].header + "' repeats the value " +
-                                std::to_string(xs[i]) + " of line " + std::to_string(table.lineOfRow[i - 1]) +
-                                "; expected strictly increasing values",
+                throw Error("'" + excerpt(table.columns[static_cast<std::size_t>(xc)].header) + "' repeats the value " +
+                                number(xs[i]) + " of line " + std::to_string(table.lineOfRow[i - 1]) +
+                                "; expected values that only " + std::string(direction > 0 ? "grow" : "fall"),
                             table.file, table.lineOfRow[i], xc + 1);
         }
         curve.x.push_back(xUnit.toSi(xs[i]));

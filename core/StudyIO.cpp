@@ -5,6 +5,7 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "core/JsonReader.h"
 
 namespace petiolab {
@@ -180,7 +181,7 @@ Study studyFromJson(const json& j, const std::string& file) {
         const JsonReader list = r.at("specimens");
         for (std::size_t i = 0; i < list.size(); ++i) {
             Specimen s = specimenFromJson(list.at(i));
-            if (!ids.insert(s.id).second) list.at(i).fail("id", "duplicate specimen id '" + s.id + "'");
+            if (!ids.insert(s.id).second) list.at(i).fail("id", "duplicate specimen id '" + excerpt(s.id) + "'");
             study.specimens.push_back(std::move(s));
         }
     }
@@ -190,8 +191,8 @@ Study studyFromJson(const json& j, const std::string& file) {
         for (std::size_t i = 0; i < list.size(); ++i) {
             TestRecord t = testFromJson(list.at(i));
             if (!ids.count(t.specimenId))
-                list.at(i).fail("specimen", "refers to unknown specimen '" + t.specimenId + "'");
-            if (!testIds.insert(t.id).second) list.at(i).fail("id", "duplicate test id '" + t.id + "'");
+                list.at(i).fail("specimen", "refers to unknown specimen '" + excerpt(t.specimenId) + "'");
+            if (!testIds.insert(t.id).second) list.at(i).fail("id", "duplicate test id '" + excerpt(t.id) + "'");
             study.tests.push_back(std::move(t));
         }
     }
@@ -212,7 +213,7 @@ Study studyFromJson(const json& j, const std::string& file) {
 
 Study loadStudy(const fs::path& folder, bool loadCurves) {
     const fs::path file = folder / "study.json";
-    const std::string text = readFile(file);
+    const std::string text = readTextFile(file);
     Study study = studyFromJson(parseJsonText(text, file.string()), file.string());
     study.folder = folder;
     if (loadCurves) {

@@ -6,6 +6,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "core/TextEncoding.h"
 
 namespace petiolab {
@@ -67,7 +68,7 @@ double TextTable::number(std::size_t row, std::size_t col) const {
     if (b != e && *b == '+') ++b;
     const auto [ptr, ec] = std::from_chars(b, e, v);
     if (cell.empty() || ec != std::errc() || ptr != e || !std::isfinite(v))
-        throw Error("column '" + header[col] + "': expected a number, found '" + rows[row][col] + "'", file,
+        throw Error("column '" + excerpt(header[col]) + "': expected a number, found '" + excerpt(rows[row][col]) + "'", file,
                     lineOfRow[row], static_cast<int>(col + 1));
     return v;
 }
@@ -107,6 +108,6 @@ TextTable parseTextTable(const std::string& raw, const std::string& file) {
     return t;
 }
 
-TextTable readTextTable(const std::filesystem::path& path) { return parseTextTable(readFile(path), path.string()); }
+TextTable readTextTable(const std::filesystem::path& path) { return parseTextTable(readTextFile(path), path.string()); }
 
 }  // namespace petiolab

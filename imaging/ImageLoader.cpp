@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
+#include "imaging/ImageHeader.h"
 #include "imaging/TiffIO.h"
 
 namespace petiolab::imaging {
@@ -29,29 +32,49 @@ cv::Mat toGrey(const cv::Mat& image) {
     return grey;
 }
 
-LoadedImage loadImage(const std::filesystem::path& path, int page) {
+void checkImagePixels(std::int64_t width, std::int64_t height, std::int64_t maxPixels, const std::string& name) {
+    if (width <= 0 || height <= 0) throw Error("image has zero size", name);
+    if (static_cast<double>(width) * static_cast<double>(height) <= static_cast<double>(maxPixels)) return;
+    std::ostringstream s;
+    s.precision(3);
+    s << "the image is " << width << " × " << height << " px (" << width * 1e-6 * height
+      << " megapixels), over the limit of " << maxPixels * 1e-6
+      << " megapixels; raise it with --max-megapixels if this machine has the memory (about 20 bytes per pixel)";
+    throw Error(s.str(), name);
+}
+
+LoadedImage loadImage(const std::filesystem::path& path, int page, std::int64_t maxPixels) {
     const std::string name = path.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw Error("image file not found", name);
-    const std::string bytes = readFile(path);
+    const std::string bytes = readFile(path);  // regular files only ("expected a file, found a folder", ...)
     if (bytes.empty()) throw Error("image file is empty (0 bytes)", name);
 
     LoadedImage out;
     cv::Mat pixels;
     if (looksLikeTiff(bytes)) {
-        TiffImage t = readTiffFromMemory(bytes, name, page);
+        TiffImage t = readTiffFromMemory(bytes, name, page, maxPixels);
         pixels = t.pixels;
         out.pageCount = t.pageCount;
         out.page = page;
         out.tiffTags = std::move(t.vendorTags);
         if (t.pageCount > 1)
             out.warnings.push_back("multi-page TIFF (" + std::to_string(t.pageCount) + " pages): page " +
-                                   std::to_string(page + 1) + " analysed");
+                                   std::to_string(page) + " (0-based) analysed");
     } else {
         if (page != 0) throw Error("only TIFF files have pages", name);
+        // The header first: the decoder allocates the whole frame before it
+        // finds out whether the rest of the file is there.
+        const auto header = ImageHeaderReader::read(bytes, name);
+        if (!header) throw Error("unknown image format (TIFF, PNG, JPEG, BMP or PNM expected)", name);
+        checkImagePixels(header->width, header->height, maxPixels, name);
         const std::vector<uchar> buf(bytes.begin(), bytes.end());
-        pixels = cv::imdecode(buf, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+        try {
+            pixels = cv::imdecode(buf, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+        } catch (const cv::Exception& e) {
+            throw Error("cannot decode image: " + excerpt(e.err), name);
+        }
         if (pixels.empty()) throw Error("cannot decode image (unknown format, or a truncated or corrupt file)", name);
+        if (pixels.cols != header->width || pixels.rows != header->height)
+            throw Error("the decoded image does not have its header's size (corrupt file)", name);
     }
     if (pixels.depth() != CV_8U && pixels.depth() != CV_16U)
         throw Error("unsupported pixel depth (8- or 16-bit integer images only)", name);

@@ -151,7 +151,7 @@ SectionResult SectionAnalyzer::analyze(const cv::Mat& image, const PixelScale& s
 
 SectionResult SectionAnalyzer::analyzeFile(const std::filesystem::path& path, const std::optional<PixelScale>& userScale,
                                            Feedback& feedback, int page) const {
-    LoadedImage img = loadImage(path, page);
+    LoadedImage img = loadImage(path, page, options_.maxImagePixels);
     std::vector<std::string> metaWarnings;
     const auto vendor = pixelScaleFromMetadata(path, img.tiffTags, img.grey.size(), metaWarnings);
     PixelScale scale = PixelScale::unknown();

@@ -1,7 +1,10 @@
 #pragma once
 // Everything the section analysis can be told. One struct: the GUI edits it,
 // the CLI parses it, a study file can store it (DESIGN.md section 2).
+#include <cstdint>
 #include <optional>
+
+#include "imaging/ImageLoader.h"
 
 namespace petiolab::imaging {
 
@@ -45,6 +48,9 @@ struct SectionAnalyzerOptions {
     int workingMaxSide_px = 1024;    // skeleton, wall thickness and bundle labels run at most this large
     int torsionMaxCells = 160000;    // Saint-Venant grid: the mask is resampled to at most this many cells
     double thinWallMaxRatio = 0.1;   // warn when t / U exceeds this (thin-wall formula poor)
+
+    // Files: an image of more pixels is refused on its header (ImageLoader.h).
+    std::int64_t maxImagePixels = kDefaultMaxImagePixels;
 };
 
 }  // namespace petiolab::imaging

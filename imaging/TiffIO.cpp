@@ -13,6 +13,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "imaging/ImageLoader.h"
 
 namespace petiolab::imaging {
 
@@ -123,11 +124,11 @@ TIFF* openMemory(MemoryStream& stream, const char* mode, ErrorSink& sink, const 
 
 }  // namespace
 
-TiffImage readTiff(const std::filesystem::path& path, int page) {
-    return readTiffFromMemory(readFile(path), path.string(), page);
+TiffImage readTiff(const std::filesystem::path& path, int page, std::int64_t maxPixels) {
+    return readTiffFromMemory(readFile(path), path.string(), page, maxPixels);
 }
 
-TiffImage readTiffFromMemory(const std::string& bytes, const std::string& name, int page) {
+TiffImage readTiffFromMemory(const std::string& bytes, const std::string& name, int page, std::int64_t maxPixels) {
     if (bytes.size() < 8) throw Error("not a TIFF file: only " + std::to_string(bytes.size()) + " bytes", name);
     MemoryStream stream;
     stream.source = &bytes;
@@ -151,7 +152,9 @@ TiffImage readTiffFromMemory(const std::string& bytes, const std::string& name, 
     TIFFGetFieldDefaulted(h.tif, TIFFTAG_SAMPLEFORMAT, &format);
     TIFFGetField(h.tif, TIFFTAG_PHOTOMETRIC, &photometric);
     if (width == 0 || height == 0) throw Error("TIFF image has zero size", name);
-    if (width > 100000 || height > 100000) throw Error("TIFF image is implausibly large", name);
+    checkImagePixels(width, height, maxPixels, name);
+    // cv::Mat indexes rows and columns with int.
+    if (width > 1'000'000'000u || height > 1'000'000'000u) throw Error("TIFF image is implausibly large", name);
     if (bps != 8 && bps != 16)
         throw Error("unsupported TIFF bit depth " + std::to_string(bps) + " (8 or 16 bits per sample)", name);
     if (format != SAMPLEFORMAT_UINT) throw Error("unsupported TIFF sample format (unsigned integers only)", name);

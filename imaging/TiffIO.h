@@ -11,6 +11,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "imaging/ImageLoader.h"
+
 namespace petiolab::imaging {
 
 // The private SEM vendor tags we read (DESIGN.md section 3).
@@ -26,8 +28,10 @@ struct TiffImage {
 
 // Reads one page. Throws Error naming the file for a missing, truncated or
 // unsupported file (bit depth other than 8/16, floating point, ...).
-TiffImage readTiff(const std::filesystem::path& path, int page = 0);
-TiffImage readTiffFromMemory(const std::string& bytes, const std::string& nameForErrors, int page = 0);
+// maxPixels: the page's width × height is checked before any strip is read.
+TiffImage readTiff(const std::filesystem::path& path, int page = 0, std::int64_t maxPixels = kDefaultMaxImagePixels);
+TiffImage readTiffFromMemory(const std::string& bytes, const std::string& nameForErrors, int page = 0,
+                             std::int64_t maxPixels = kDefaultMaxImagePixels);
 
 // Encodes an 8- or 16-bit, 1- or 3-channel image as an uncompressed TIFF,
 // with the given vendor tags as ASCII text.

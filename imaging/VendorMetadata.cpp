@@ -7,6 +7,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "imaging/TiffIO.h"
 
 namespace petiolab::imaging {
@@ -174,7 +175,7 @@ std::optional<PixelScale> pixelScaleFromMetadata(const std::filesystem::path& im
         if (!fs::is_regular_file(sidecar, ec)) continue;
         std::string text;
         try {
-            text = readFile(sidecar);
+            text = readTextFile(sidecar);
         } catch (const Error& e) {
             warnings.push_back(std::string("sidecar unreadable: ") + e.what());
             break;
@@ -185,7 +186,7 @@ std::optional<PixelScale> pixelScaleFromMetadata(const std::filesystem::path& im
             break;
         }
         if (!h.imageName.empty() && h.imageName != imagePath.filename().string()) {
-            warnings.push_back("sidecar " + sidecar.filename().string() + " names image '" + h.imageName +
+            warnings.push_back("sidecar " + sidecar.filename().string() + " names image '" + excerpt(h.imageName) +
                                "', not '" + imagePath.filename().string() + "'; ignored");
             break;
         }

@@ -112,7 +112,7 @@ ParameterSet ModelParameters::toParameterSet(const std::string& name) const {
 }
 
 ParameterSet readParameterSetFile(const std::filesystem::path& path) {
-    const std::string text = readFile(path);
+    const std::string text = readTextFile(path);
     const nlohmann::json j = parseJsonText(text, path.string());
     const JsonReader r(j, path.string());
     ParameterSet p;

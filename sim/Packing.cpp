@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "core/Error.h"
 
@@ -154,9 +156,46 @@ void randomDense(const SectionShape& s, double L, const PackingOptions& o, Packi
 
 }  // namespace
 
+double estimatedSphereCount(const SectionShape& section, double length_m, const PackingOptions& o) {
+    const double fraction = o.kind == PackingKind::HexagonalClosePacked ? std::numbers::pi / std::sqrt(18.0)
+                            : o.kind == PackingKind::SimpleCubic         ? std::numbers::pi / 6.0
+                                                                         : 0.5;
+    const double sphere = std::numbers::pi / 6.0 * o.diameter_m * o.diameter_m * o.diameter_m;
+    return fraction * section.area() * length_m / sphere;
+}
+
+namespace {
+std::string roughly(double v) {
+    std::ostringstream s;
+    s.precision(2);
+    s << v;
+    return s.str();
+}
+
+std::string bytes(double b) {
+    const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
+    int u = 0;
+    while (b >= 1000.0 && u < 6) {
+        b /= 1000.0;
+        ++u;
+    }
+    return roughly(b) + " " + units[u];
+}
+}  // namespace
+
 Packing packExtrudedSection(const SectionShape& section, double length_m, const PackingOptions& o) {
-    if (!(o.diameter_m > 0.0)) throw Error("the particle diameter (resolution) must be positive");
+    if (!(o.diameter_m > 0.0) || !std::isfinite(o.diameter_m))
+        throw Error("the particle diameter (resolution) must be a positive finite number");
+    if (!std::isfinite(length_m) || !std::isfinite(section.area()) || !(section.area() > 0.0))
+        throw Error("the specimen's length and section area must be positive finite numbers");
     if (!(length_m > 2 * o.diameter_m)) throw Error("the specimen must be longer than two particle diameters");
+    const double estimate = estimatedSphereCount(section, length_m, o);
+    if (!(estimate <= o.maxSpheres))
+        throw Error("the specimen would need " + roughly(estimate) + " spheres (about " +
+                    bytes(estimate * PackingOptions::kBytesPerSphere) + "); the limit is " + roughly(o.maxSpheres) +
+                    " spheres (about " + bytes(o.maxSpheres * PackingOptions::kBytesPerSphere) +
+                    "): use a coarser resolution (particle diameter " + roughly(o.diameter_m * 1e3) +
+                    " mm now) or a smaller specimen");
     Packing out;
     if (o.kind == PackingKind::RandomDense) randomDense(section, length_m, o, out);
     else lattice(section, length_m, o, out);

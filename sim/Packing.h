@@ -22,7 +22,18 @@ struct PackingOptions {
     std::uint64_t seed = 1;       // random packing only
     double polydispersity = 0.1;  // random packing: radii uniform in r (1 +- p)
     double insetFraction = 0.5;   // centres at least this many radii inside the outline
+    // Refuse a packing estimated to hold more spheres than this before placing
+    // any (issue 16: --resolution-mm 1e-3 or --length-mm 1e9 grew the memory
+    // by 1 GB every 12 s). A sphere with its ~6 bonds, neighbour-list entries
+    // and history takes about kBytesPerSphere in the solver (measured 0.7 kB).
+    double maxSpheres = kDefaultMaxSpheres;
+    static constexpr double kDefaultMaxSpheres = 4e6;
+    static constexpr double kBytesPerSphere = 1000.0;
 };
+
+// Spheres the packing would hold: solid fraction (hcp 0.74, sc 0.52, random
+// 0.5) × section area × length / sphere volume. Computed before any is placed.
+double estimatedSphereCount(const SectionShape& section, double length_m, const PackingOptions& options);
 
 struct Packing {
     std::vector<Vec3> centres;
@@ -31,6 +42,7 @@ struct Packing {
     double bondTolerance = 0.01;
 };
 
+// Throws Error (with the estimated count and memory) beyond options.maxSpheres.
 Packing packExtrudedSection(const SectionShape& section, double length_m, const PackingOptions& options);
 
 }  // namespace petiolab::sim

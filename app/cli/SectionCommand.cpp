@@ -33,6 +33,7 @@ struct SectionCliOptions {
     bool json = false;
     bool details = false;
     int page = 0;
+    double maxMegapixels = imaging::kDefaultMaxImagePixels * 1e-6;
 };
 
 // One overlay per image: OUT.png for a single image, OUT_<stem>.png for a batch.
@@ -87,6 +88,10 @@ void addSectionCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--min-bundle-area-um2", o->minBundleAreaUm2, "Smaller bundle candidates are noise (µm²)")
         ->check(checks::nonNegative());
     cmd->add_option("--page", o->page, "TIFF page to analyse (0-based)")->check(checks::integerBetween(0, 65535));
+    cmd->add_option("--max-megapixels", o->maxMegapixels,
+                    "Refuse larger images, read from their header before decoding (about 20 bytes per pixel)")
+        ->check(checks::between(0.01, 1e5))
+        ->capture_default_str();
     cmd->add_option("--overlay", o->overlay, "Write an overlay PNG (OUT_<image>.png for several images)");
     cmd->add_option("--csv", o->csv, "Write one CSV row per image");
     cmd->add_flag("--json", o->json, "Print a JSON array, one object per image, on stdout");
@@ -98,6 +103,7 @@ void addSectionCommand(CLI::App& app, CliContext& ctx) {
                                : o->polarity == "darker" ? imaging::Polarity::Darker
                                                          : imaging::Polarity::Auto;
         opts.threshold = o->threshold;
+        opts.maxImagePixels = static_cast<std::int64_t>(o->maxMegapixels * 1e6);
         if (o->minBundleAreaUm2) {
             if (*o->minBundleAreaUm2 < 0) throw Error("--min-bundle-area-um2 must not be negative");
             opts.minBundleArea_um2 = *o->minBundleAreaUm2;
@@ -119,7 +125,7 @@ void addSectionCommand(CLI::App& app, CliContext& ctx) {
                 imaging::SectionResult r = analyzer.analyzeFile(path, user, sub, o->page);
                 if (!o->overlay.empty())
                     imaging::OverlayRenderer::writePng(overlayPath(o->overlay, path, n > 1),
-                                                       imaging::loadImage(path, o->page).grey, r);
+                                                       imaging::loadImage(path, o->page, opts.maxImagePixels).grey, r);
                 nlohmann::json j = r;
                 if (o->details) j["details"] = imaging::detailsToJson(r);
                 all.push_back(j);

@@ -46,7 +46,7 @@ struct SimulateOptions {
 
 // Section file: {"polygon_mm": [[y, z], ...]} (the outline, any orientation).
 std::vector<std::pair<double, double>> readSection(const std::string& file) {
-    const nlohmann::json j = parseJsonText(readFile(file), file);
+    const nlohmann::json j = parseJsonText(readTextFile(file), file);
     const JsonReader r(j, file);
     const char* key = r.has("polygon_mm") ? "polygon_mm" : (r.has("outline_mm") ? "outline_mm" : nullptr);
     if (!key) r.fail("polygon_mm", "expected a list of [y, z] points in mm");

@@ -13,6 +13,9 @@ namespace petiolab::fitting {
 
 namespace {
 
+// Points the full-curve models are fitted on, at most (see analyse()).
+constexpr std::size_t kMaxModelPoints = 20000;
+
 std::string fmt(double v, int precision = 4) {
     std::ostringstream s;
     s << std::setprecision(precision) << v;
@@ -162,13 +165,21 @@ CurveFeatures analyseCurveFeatures(const std::vector<double>& xIn, const std::ve
     if (windowFrom.has_value() != windowTo.has_value())
         throw Error("linear window: give both ends (from and to) or neither");
     if (windowFrom) {
-        const double from = *windowFrom * f.abscissaSign, to = *windowTo * f.abscissaSign;
+        // The output prints window bounds as magnitudes along the loading
+        // (positive for a left-handed torsion curve too), so the same numbers
+        // given back must select the same window: on a curve that runs to
+        // negative values, bounds of either sign are taken as magnitudes.
+        double from = *windowFrom * f.abscissaSign, to = *windowTo * f.abscissaSign;
+        if (f.abscissaSign < 0 && *windowFrom >= 0 && *windowTo >= 0) {
+            from = *windowFrom;
+            to = *windowTo;
+        }
         const double lo = std::min(from, to), hi = std::max(from, to);
         std::size_t inside = 0;
         for (double v : x) inside += (v >= lo && v <= hi) ? 1 : 0;
-        if (!(*windowTo > *windowFrom) || inside < 3)
+        if (!(to > from) || inside < 3)
             throw Error("linear window [" + fmt(*windowFrom * axes.xFromSi) + ", " +
-                        fmt(*windowTo * axes.xFromSi) + "] " + axes.xSymbol + " must run upward and hold at least 3 points (it holds " +
+                        fmt(*windowTo * axes.xFromSi) + "] " + axes.xSymbol + " must run along the loading (from below to) and hold at least 3 points (it holds " +
                         std::to_string(inside) + "); the curve spans " + fmt(xIn.front() * axes.xFromSi) +
                         " to " + fmt(xIn.back() * axes.xFromSi) + " " + axes.xSymbol);
         f.linear = linearWindowFromRange(x, y, lo, hi);
@@ -192,7 +203,28 @@ CurveFeatures analyseCurveFeatures(const std::vector<double>& xIn, const std::ve
         NonlinearFitOptions fitOptions;
         fitOptions.confidence = options.confidence;
         try {
-            f.models = fitCurveModels(x, y, p, end, f.linear.fit.slope, fitOptions);
+            // A 2-million-row curve took 45 s in the nonlinear fits (2.7 s
+            // without them). The models have at most five parameters: a
+            // regular subsample that keeps the peak and the last point fits
+            // the same shape in a fraction of the time.
+            if (end + 1 > kMaxModelPoints) {
+                const std::size_t stride = (end + kMaxModelPoints) / kMaxModelPoints;
+                std::vector<double> xs, ys;
+                std::size_t ps = 0;
+                for (std::size_t i = 0; i <= end; ++i) {
+                    if (i % stride != 0 && i != p && i != end) continue;
+                    if (i == p) ps = xs.size();
+                    xs.push_back(x[i]);
+                    ys.push_back(y[i]);
+                }
+                f.models = fitCurveModels(xs, ys, ps, xs.size() - 1, f.linear.fit.slope, fitOptions);
+                f.warnings.push_back("full-curve models fitted on every " + std::to_string(stride) + "th point (" +
+                                     std::to_string(xs.size()) + " of " + std::to_string(end + 1) +
+                                     "; their standard errors are those of the subsample); slope, peak and "
+                                     "failure use every point");
+            } else {
+                f.models = fitCurveModels(x, y, p, end, f.linear.fit.slope, fitOptions);
+            }
         } catch (const Error& e) {
             f.warnings.push_back("full-curve models not fitted: " + e.message());
         }

@@ -8,6 +8,7 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab::fitting {
 
@@ -68,7 +69,7 @@ DesignData DesignData::parse(const std::string& content, const std::string& file
     if (params.response.empty()) throw Error("no response column named; give one (columns: " + known + ")", file);
     const int rc = columnOf(params.response);
     if (rc < 0)
-        throw Error("missing response column '" + params.response + "' (columns: " + known + ")", file, 1);
+        throw Error("missing response column '" + excerpt(params.response) + "' (columns: " + known + ")", file, 1);
 
     DesignData d;
     d.file = file;
@@ -79,8 +80,8 @@ DesignData DesignData::parse(const std::string& content, const std::string& file
     if (!params.factors.empty()) {
         for (const auto& f : params.factors) {
             const int c = columnOf(f);
-            if (c < 0) throw Error("no factor column '" + f + "' (columns: " + known + ")", file, 1);
-            if (c == rc) throw Error("'" + f + "' is the response; it cannot also be a factor", file, 1);
+            if (c < 0) throw Error("no factor column '" + excerpt(f) + "' (columns: " + known + ")", file, 1);
+            if (c == rc) throw Error("'" + excerpt(f) + "' is the response; it cannot also be a factor", file, 1);
             factorColumns.push_back(c);
         }
     } else {
@@ -91,11 +92,11 @@ DesignData DesignData::parse(const std::string& content, const std::string& file
             factorColumns.push_back(static_cast<int>(c));
         }
     }
-    if (factorColumns.empty()) throw Error("no factor columns besides the response '" + params.response + "'", file, 1);
+    if (factorColumns.empty()) throw Error("no factor columns besides the response '" + excerpt(params.response) + "'", file, 1);
     for (const auto& c : params.coding)
         if (std::none_of(factorColumns.begin(), factorColumns.end(),
                          [&](int fc) { return table.columns[static_cast<std::size_t>(fc)].header == c.name; }))
-            throw Error("coding given for '" + c.name + "', which is not a factor column (columns: " + known + ")",
+            throw Error("coding given for '" + excerpt(c.name) + "', which is not a factor column (columns: " + known + ")",
                         file);
 
     const auto k = static_cast<Eigen::Index>(factorColumns.size());
@@ -114,7 +115,7 @@ DesignData DesignData::parse(const std::string& content, const std::string& file
             for (Eigen::Index i = 0; i < n; ++i)
                 d.writtenCoded(i, j) = table.values[static_cast<std::size_t>(codedCol)][static_cast<std::size_t>(i)];
         if (distinctLevels(d.actual.col(j)).size() < 2)
-            throw Error("factor '" + name + "' has the same value in every run; a constant column cannot be analysed "
+            throw Error("factor '" + excerpt(name) + "' has the same value in every run; a constant column cannot be analysed "
                         "(leave it out with --factors, or fix the file)",
                         file, 1, static_cast<int>(c + 1));
         FactorCoding coding;
@@ -134,7 +135,7 @@ DesignData DesignData::parse(const std::string& content, const std::string& file
 }
 
 DesignData DesignData::load(const std::filesystem::path& path, const DesignFileParams& params) {
-    return parse(readFile(path), path.string(), params);
+    return parse(readTextFile(path), path.string(), params);
 }
 
 }  // namespace petiolab::fitting

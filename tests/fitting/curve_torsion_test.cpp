@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -212,4 +213,25 @@ TEST(CurveTorsion, UnusableCurvesAreErrors) {
     petiolab::Curve nan = makeSyntheticCurve(SyntheticCurveSpec{});
     nan.y[10] = std::nan("");
     EXPECT_THROW(analyseTorsion(nan), petiolab::Error);
+}
+
+// Issue 16: on a left-handed curve (negative angles) the output prints the
+// window as magnitudes; giving those same positive bounds back must select
+// the same window (it failed with "must run upward"), and negative bounds
+// keep working.
+TEST(CurveTorsion, UserWindowOnALeftHandedCurveTakesMagnitudes) {
+    SyntheticCurveSpec s = noisySpec(25);
+    auto c = makeSyntheticCurve(s);
+    for (double& v : c.x) v = -v;
+    for (double& v : c.y) v = -v;
+    for (const auto& [from, to] : {std::pair{0.3, 0.7}, std::pair{-0.3, -0.7}}) {
+        CurveAnalysisOptions o;
+        o.angleWindowFrom_rad = from;
+        o.angleWindowTo_rad = to;
+        const TorsionFeatures f = analyseTorsion(c, o);
+        EXPECT_FALSE(f.curve.linear.automatic);
+        EXPECT_GE(f.curve.linear.from, 0.3 - 1e-9);
+        EXPECT_LE(f.curve.linear.to, 0.7 + 1e-9);
+        EXPECT_NEAR(f.slope_Nm_per_rad(), s.slope, 0.01 * s.slope);
+    }
 }
