@@ -1,9 +1,21 @@
 #include "core/Error.h"
 
+#include "core/Excerpt.h"
+
 namespace petiolab {
 
+namespace {
+// A backstop behind the excerpts at each quote: no message, however it was
+// built, carries more than a screenful of user content (issue 16: a 10 MB
+// line was echoed whole). Messages are one line; longer ones are cut.
+constexpr std::size_t kMaxMessageChars = 1000;
+std::string bounded(const std::string& m) { return m.size() > kMaxMessageChars ? excerpt(m, kMaxMessageChars) : m; }
+}  // namespace
+
 Error::Error(const std::string& message, SourceLocation where)
-    : std::runtime_error(format(message, where)), message_(message), where_(std::move(where)) {}
+    : std::runtime_error(format(bounded(message), where)), message_(bounded(message)), where_(std::move(where)) {
+    where_.file = bounded(where_.file);
+}
 
 Error::Error(const std::string& message, const std::string& file, int line, int column)
     : Error(message, SourceLocation{file, line, column}) {}

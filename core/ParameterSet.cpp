@@ -1,13 +1,14 @@
 #include "core/ParameterSet.h"
 
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab {
 
 double ParameterSet::get(const std::string& key) const {
     auto it = values.find(key);
     if (it == values.end())
-        throw Error("parameter '" + key + "' missing from parameter set '" + name + "'");
+        throw Error("parameter '" + excerpt(key) + "' missing from parameter set '" + excerpt(name) + "'");
     return it->second;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab {
 
@@ -21,7 +22,7 @@ TwistDirection parseTwistDirection(const std::string& text) {
     if (t.empty() || t == "-" || t == "none") return TwistDirection::None;
     if (t == "left" || t == "l" || t == "ccw" || t == "left-handed") return TwistDirection::Left;
     if (t == "right" || t == "r" || t == "cw" || t == "right-handed") return TwistDirection::Right;
-    throw Error("unknown twist direction '" + text + "' (expected left or right)");
+    throw Error("unknown twist direction '" + excerpt(text) + "' (expected left or right)");
 }
 
 }  // namespace petiolab

@@ -1,6 +1,7 @@
 #include "core/TestRecord.h"
 
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab {
 
@@ -20,7 +21,7 @@ TestKind parseTestKind(const std::string& text) {
     if (t == "torsion" || t == "torsional") return TestKind::Torsion;
     if (t == "bending" || t == "three-point-bending" || t == "3pb" || t == "three_point_bending")
         return TestKind::Bending;
-    throw Error("unknown test kind '" + text + "' (expected tension, torsion or bending)");
+    throw Error("unknown test kind '" + excerpt(text) + "' (expected tension, torsion or bending)");
 }
 
 }  // namespace petiolab

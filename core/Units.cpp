@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/Error.h"
+#include "core/Excerpt.h"
 
 namespace petiolab {
 
@@ -178,7 +179,7 @@ std::optional<Unit> tryParseUnit(std::string_view text) {
 
 Unit parseUnit(std::string_view text) {
     if (auto u = tryParseUnit(text)) return *u;
-    throw Error("unknown unit '" + std::string(text) +
+    throw Error("unknown unit '" + excerpt(text) +
                 "' (expected e.g. N, N·m, N·mm, mN·m, mm, m, µm, °, rad, s, %, Pa, kPa, MPa)");
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "core/StudyIO.h"
 
 namespace petiolab::app {
@@ -51,7 +52,7 @@ StudyCheckReport checkStudy(const fs::path& folder) {
             }
         }
         if (t.kind == TestKind::Torsion && sp != nullptr) {
-            if (!sp->length_m) error(t.id, "torsion test of specimen '" + sp->id + "' without length_mm: no modulus can be computed");
+            if (!sp->length_m) error(t.id, "torsion test of specimen '" + excerpt(sp->id) + "' without length_mm: no modulus can be computed");
             if (sp->direction == TwistDirection::None) warn(t.id, "torsion test without direction (left/right)");
         }
         if (t.kind == TestKind::Bending && !t.span_m) warn(t.id, "bending test without span_mm");
@@ -65,7 +66,7 @@ StudyCheckReport checkStudy(const fs::path& folder) {
     for (const auto& im : study.images) {
         if (!fs::exists(folder / im.file)) error(im.id, "image file not found: " + (folder / im.file).string());
         if (!im.specimenId.empty() && !study.findSpecimen(im.specimenId))
-            error(im.id, "image refers to unknown specimen '" + im.specimenId + "'");
+            error(im.id, "image refers to unknown specimen '" + excerpt(im.specimenId) + "'");
     }
     return report;
 }

@@ -8,6 +8,7 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/Excerpt.h"
 #include "core/StudyIO.h"
 #include "core/TextTable.h"
 #include "core/Units.h"
@@ -129,7 +130,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
         if (auto it = specimenIndex.find(sp.id); it != specimenIndex.end()) {
             Specimen& known = study.specimens[it->second];
             if (known.part != sp.part || known.moistureGroup != sp.moistureGroup)
-                row.fail("part", "specimen '" + sp.id + "' appears with a different part or moisture group than before");
+                row.fail("part", "specimen '" + excerpt(sp.id) + "' appears with a different part or moisture group than before");
             if (known.direction == TwistDirection::None) known.direction = sp.direction;
         } else {
             specimenIndex[sp.id] = study.specimens.size();
@@ -143,10 +144,10 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
             const std::string unitText = row.text("speed_unit");
             if (unitText.empty()) row.fail("speed_unit", "speed given without speed_unit (e.g. mm/s, °/min)");
             const auto unit = tryParseUnit(unitText);
-            if (!unit) row.fail("speed_unit", "unknown unit '" + unitText + "'");
+            if (!unit) row.fail("speed_unit", "unknown unit '" + excerpt(unitText) + "'");
             const Dimension expected = test.kind == TestKind::Torsion ? Dimension::AngularVelocity : Dimension::Velocity;
             if (unit->dimension != expected)
-                row.fail("speed_unit", "'" + unitText + "' is not a unit of " + dimensionName(expected) + " for a " +
+                row.fail("speed_unit", "'" + excerpt(unitText) + "' is not a unit of " + dimensionName(expected) + " for a " +
                                            toString(test.kind) + " test");
             test.rateSi = unit->toSi(*speed);
         }
@@ -186,7 +187,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
                 throw Error("missing column 'length_mm': torsion tests need the specimen length (mm) for the "
                             "modulus G = L b / K (nothing was imported)",
                             table.file, 1);
-            row.fail("length_mm", "torsion test of specimen '" + sp.id + "' without length_mm (nothing was imported)");
+            row.fail("length_mm", "torsion test of specimen '" + excerpt(sp.id) + "' without length_mm (nothing was imported)");
         }
         if (sp.length_m && !study.specimens[specimenIndex[sp.id]].length_m)
             study.specimens[specimenIndex[sp.id]].length_m = sp.length_m;

@@ -150,7 +150,22 @@ TEST(CurveCsvBroken, NonMonotonicAngles) {
     const Error e = errorOf("Angle (°),Torque (N·mm)\n0,0\n2,1\n1,2\n3,3\n");
     EXPECT_EQ(e.where().line, 4);
     EXPECT_EQ(e.where().column, 1);
-    EXPECT_NE(std::string(e.what()).find("backwards"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("turns back (2 then 1) after growing from 0: expected values that only grow"),
+              std::string::npos)
+        << e.what();
+}
+
+// Issue 16: a growing column that falls at its end was told it "runs
+// backwards (25.2 then 32.28)", at a step that grows. The error is at the
+// first reversal and names the direction it broke.
+TEST(CurveCsvBroken, GrowingAnglesThatFallAtTheEnd) {
+    const Error e = errorOf("Angle (°),Torque (N·mm)\n0,0\n10,1\n25.2,2\n32.28,3\n-1,0\n");
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_NE(std::string(e.what()).find("turns back (32.28 then -1) after growing from 0"), std::string::npos) << e.what();
+    const Error f = errorOf("Angle (°),Torque (N·mm)\n0,0\n-10,1\n-20,2\n-15,3\n");
+    EXPECT_NE(std::string(f.what()).find("turns back (-20 then -15) after falling from 0: expected values that only fall"),
+              std::string::npos)
+        << f.what();
 }
 
 TEST(CurveCsvBroken, RepeatedAngles) {
