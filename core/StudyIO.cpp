@@ -69,6 +69,8 @@ TestRecord testFromJson(const JsonReader& r) {
         r.fail("kind", e.message());
     }
     t.curveFile = r.string("curve_file", "");
+    if (const std::string why = studyPathProblem(t.curveFile); !t.curveFile.empty() && !why.empty())
+        r.fail("curve_file", why);
     if (auto v = r.optionalNumber("speed_deg_per_min")) t.rateSi = *v * kDegPerMinToRadPerS;
     if (auto v = r.optionalNumber("speed_mm_per_s")) t.rateSi = *v * 1e-3;
     if (auto v = r.optionalNumber("span_mm")) t.span_m = *v * 1e-3;
@@ -94,6 +96,7 @@ ImageRecord imageFromJson(const JsonReader& r) {
     i.specimenId = r.string("specimen", "");
     i.part = r.string("part", "");
     i.file = r.string("file");
+    if (const std::string why = studyPathProblem(i.file); !why.empty()) r.fail("file", why);
     if (auto um = r.optionalNumber("pixel_size_um")) {
         if (*um <= 0) r.fail("pixel_size_um", "must be positive");
         i.pixelSize_m = *um * 1e-6;
@@ -211,17 +214,57 @@ Study studyFromJson(const json& j, const std::string& file) {
     return study;
 }
 
+std::string studyPathProblem(const std::string& relative) {
+    if (relative.empty()) return "empty path";
+    if (relative.find('\0') != std::string::npos) return "the path holds a NUL character";
+    const fs::path p(relative);
+    if (p.is_absolute() || p.has_root_name() || p.has_root_directory())
+        return "path " + quotedExcerpt(relative) + " must be relative to the study folder (a study is confined to its folder)";
+    const fs::path normal = p.lexically_normal();
+    if (normal.empty() || normal == "." || *normal.begin() == "..")
+        return "path " + quotedExcerpt(relative) + " leaves the study folder (a study is confined to its folder)";
+    return "";
+}
+
+namespace {
+// True when `inner` (canonical) is `outer` (canonical) or lies below it.
+bool within(const fs::path& inner, const fs::path& outer) {
+    auto i = inner.begin();
+    for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
+        if (i == inner.end() || *i != *o) return false;
+    return true;
+}
+}  // namespace
+
+fs::path studyFile(const fs::path& folder, const std::string& relative, const std::string& where) {
+    const std::string prefix = where.empty() ? std::string() : where + ": ";
+    if (const std::string why = studyPathProblem(relative); !why.empty()) throw Error(prefix + why);
+    const fs::path path = folder / relative;
+    // Resolve symlinks (of the file and of every folder on the way): a link
+    // inside the study to /etc/passwd is outside it.
+    std::error_code ec;
+    const fs::path root = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec);
+    const fs::path resolved = ec ? fs::path() : fs::weakly_canonical(path, ec);
+    if (ec || !within(resolved, root))
+        throw Error(prefix + "path " + quotedExcerpt(relative) +
+                    " resolves outside the study folder (through a symbolic link); a study is confined to its folder");
+    return path;
+}
+
 Study loadStudy(const fs::path& folder, bool loadCurves) {
     const fs::path file = folder / "study.json";
     const std::string text = readTextFile(file);
     Study study = studyFromJson(parseJsonText(text, file.string()), file.string());
     study.folder = folder;
-    if (loadCurves) {
-        for (auto& t : study.tests) {
-            if (t.curveFile.empty()) continue;
-            t.curve = readCurveCsv(folder / t.curveFile, t.kind);
-        }
+    for (std::size_t i = 0; i < study.tests.size(); ++i) {
+        auto& t = study.tests[i];
+        if (t.curveFile.empty()) continue;
+        const fs::path curve =
+            studyFile(folder, t.curveFile, file.string() + ": tests[" + std::to_string(i) + "].curve_file");
+        if (loadCurves) t.curve = readCurveCsv(curve, t.kind);
     }
+    for (std::size_t i = 0; i < study.images.size(); ++i)
+        studyFile(folder, study.images[i].file, file.string() + ": images[" + std::to_string(i) + "].file");
     return study;
 }
 

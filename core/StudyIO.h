@@ -17,6 +17,19 @@ Study loadStudy(const std::filesystem::path& folder, bool loadCurves = true);
 // refers to; writeCurveCsv() writes one).
 void saveStudy(const Study& study);
 
+// A file of the study in `folder` named by `relative` (a curve_file, an image
+// file). A study is something labs send each other, so it is confined to its
+// folder (issue 16): the path must be relative, must not climb out with "..",
+// and must resolve, symlinks included, inside the folder. Throws Error
+// naming `where` (e.g. "study.json: tests[3].curve_file") otherwise; the
+// file need not exist.
+std::filesystem::path studyFile(const std::filesystem::path& folder, const std::string& relative,
+                                const std::string& where = "");
+
+// The lexical half of studyFile(): why `relative` is not a path inside a
+// study, or "" when it is one.
+std::string studyPathProblem(const std::string& relative);
+
 nlohmann::json toJson(const Study& study);
 Study studyFromJson(const nlohmann::json& j, const std::string& fileForErrors);
 

@@ -47,7 +47,7 @@ void StudyDocument::openRecovered(const fs::path& folder) {
     Study s = studyFromJson(parseJsonText(readFile(file), file.string()), file.string());
     s.folder = folder;
     for (auto& t : s.tests)
-        if (!t.curveFile.empty()) t.curve = readCurveCsv(folder / t.curveFile, t.kind);
+        if (!t.curveFile.empty()) t.curve = readCurveCsv(studyFile(folder, t.curveFile, file.string()), t.kind);
     adopt(std::move(s), true);
 }
 
@@ -122,8 +122,10 @@ void StudyDocument::setWindowOverride(const std::string& testId, std::optional<s
 void StudyDocument::addTest(const TestRecord& test, bool writeCurveFile) {
     if (this->test(test.id) != nullptr) throw Error("a test '" + test.id + "' exists already");
     if (writeCurveFile && !test.curveFile.empty()) {
-        fs::create_directories((study_.folder / test.curveFile).parent_path());
-        writeCurveCsv(study_.folder / test.curveFile, test.curve);
+        // The test id names the file: it must not climb out of the study.
+        const fs::path file = studyFile(study_.folder, test.curveFile, "test " + test.id);
+        fs::create_directories(file.parent_path());
+        writeCurveCsv(file, test.curve);
     }
     study_.tests.push_back(test);
     emit studyChanged();

@@ -11,6 +11,7 @@
 #include "app/report/GroupChart.h"
 #include "app/report/SectionOverlayDrawing.h"
 #include "core/Error.h"
+#include "core/StudyIO.h"
 #include "imaging/ImageLoader.h"
 #include "imaging/SectionAnalyzer.h"
 
@@ -57,7 +58,7 @@ void addSectionOverlays(ReportDocument& doc, const Study& study) {
     const imaging::SectionAnalyzer analyzer;
     for (const auto& im : study.images) {
         try {
-            const auto path = study.folder / im.file;
+            const auto path = studyFile(study.folder, im.file, im.id);
             std::optional<imaging::PixelScale> userScale;
             if (im.pixelSize_m) userScale = imaging::PixelScale::fromMicrometres(*im.pixelSize_m * 1e6, "study");
             NullFeedback quiet;

@@ -7,6 +7,7 @@
 
 #include "app/workflow/AnalysisTables.h"
 #include "core/Error.h"
+#include "core/StudyIO.h"
 #include "imaging/SectionAnalyzer.h"
 #include "fitting/curves/TorsionalModulus.h"
 #include "fitting/stats/GroupStatistics.h"
@@ -184,7 +185,7 @@ nlohmann::json analyseSections(const Study& study, StudyAnalysisResult& r, Feedb
             std::optional<imaging::PixelScale> userScale;
             if (im.pixelSize_m) userScale = imaging::PixelScale::fromMicrometres(*im.pixelSize_m * 1e6, "study");
             NullFeedback quiet;
-            const imaging::SectionResult section = analyzer.analyzeFile(study.folder / im.file, userScale, quiet);
+            const imaging::SectionResult section = analyzer.analyzeFile(studyFile(study.folder, im.file, im.id), userScale, quiet);
             json j = section;
             j["image_id"] = im.id;
             if (!section.scaleKnown) {

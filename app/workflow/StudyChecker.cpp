@@ -45,7 +45,7 @@ StudyCheckReport checkStudy(const fs::path& folder) {
             warn(t.id, "no curve file");
         } else {
             try {
-                const Curve c = readCurveCsv(folder / t.curveFile, t.kind);
+                const Curve c = readCurveCsv(studyFile(folder, t.curveFile, t.id + ": curve_file"), t.kind);
                 (void)c;
             } catch (const Error& e) {
                 error(t.id, e.what());
@@ -64,7 +64,14 @@ StudyCheckReport checkStudy(const fs::path& folder) {
         if (s.moistureGroup.empty()) warn(s.id, "specimen has no moisture group");
     }
     for (const auto& im : study.images) {
-        if (!fs::exists(folder / im.file)) error(im.id, "image file not found: " + (folder / im.file).string());
+        try {
+            const fs::path image = studyFile(folder, im.file, im.id + ": file");
+            std::error_code ec;
+            if (!fs::exists(image, ec)) error(im.id, "image file not found: " + image.string());
+            else if (!fs::is_regular_file(image, ec)) error(im.id, "image is not a regular file: " + image.string());
+        } catch (const Error& e) {
+            error(im.id, e.what());
+        }
         if (!im.specimenId.empty() && !study.findSpecimen(im.specimenId))
             error(im.id, "image refers to unknown specimen '" + excerpt(im.specimenId) + "'");
     }
