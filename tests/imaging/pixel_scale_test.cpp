@@ -162,6 +162,10 @@ TEST(TiffIO, SixteenBitMultiPageRoundTripAndColourToGrey) {
     EXPECT_EQ(p1.pageCount, 2);
     EXPECT_EQ(p1.grey.size(), cv::Size(12, 10));
     EXPECT_EQ(p1.grey.at<uchar>(3, 3), 77);
+    // The note names the page as the user gave it (--page 1 is 0-based; it
+    // said "page 2 analysed", issue 16).
+    ASSERT_EQ(p1.warnings.size(), 1u);
+    EXPECT_NE(p1.warnings[0].find("page 1 (0-based) analysed"), std::string::npos) << p1.warnings[0];
     EXPECT_EQ(loadImage(d / "m.tif", 0).grey.type(), CV_16U);
     EXPECT_THROW(loadImage(d / "m.tif", 2), petiolab::Error);
     cv::Mat colour(20, 20, CV_8UC3, cv::Scalar(10, 20, 30));
