@@ -19,6 +19,21 @@ endif()
 option(PETIOLAB_BUILD_TESTS "Build the test suite" ON)
 option(PETIOLAB_BUILD_GUI "Build the Qt desktop application" ON)
 option(PETIOLAB_BUILD_BENCH "Build the benchmarks" ON)
+option(PETIOLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the libraries for coverage)" OFF)
+# Sanitizers for the whole build, e.g. -DPETIOLAB_SANITIZE=address,undefined
+# (.ci/run builds the suite so after the normal one). Every finding stops the
+# test that made it: no recovery from undefined behaviour.
+set(PETIOLAB_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+if(PETIOLAB_SANITIZE)
+  add_compile_options(-fsanitize=${PETIOLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${PETIOLAB_SANITIZE})
+endif()
+if(PETIOLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PETIOLAB_FUZZ needs clang (CXX=clang++): libFuzzer is part of it")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings apply to our own targets only (not to third-party headers, which
 # are included as SYSTEM through their imported targets).
@@ -51,6 +66,8 @@ if(PETIOLAB_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+add_subdirectory(fuzz)
 
 if(PETIOLAB_BUILD_BENCH)
   find_package(benchmark QUIET)

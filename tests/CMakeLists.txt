@@ -20,6 +20,13 @@ petiolab_add_test_folder(imaging petiolab_imaging)
 petiolab_add_test_folder(sim petiolab_sim)
 petiolab_add_test_folder(app petiolab_cli)
 
+# The hostile command lines of issue 16 against the real binary, under a
+# memory limit and a timeout (tests/cli/hostile_cli.sh).
+add_test(NAME cli.hostile_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh $<TARGET_FILE:petiolab> ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/test-tmp/hostile "${PETIOLAB_SANITIZE}")
+set_tests_properties(cli.hostile_inputs PROPERTIES LABELS app TIMEOUT 1200)
+
 # Layering rules of DESIGN.md section 2, checked on every run.
 add_test(NAME layering.dependencies_point_one_way
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
