@@ -17,10 +17,7 @@ targets=("$@")
 if ((${#targets[@]} == 0)); then
   targets=(curve_csv image_loader study_json import_table run_cache design_csv)
 fi
-if ! command -v clang++ >/dev/null; then
-  echo "fuzz.sh: clang++ not found (scripts/install-deps.sh installs clang and libfuzzer-14-dev)" >&2
-  exit 1
-fi
+"$root/scripts/install-deps.sh" fuzz
 CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPETIOLAB_FUZZ=ON \
   -DPETIOLAB_SANITIZE=address,undefined -DPETIOLAB_BUILD_GUI=OFF -DPETIOLAB_BUILD_TESTS=OFF \
   -DPETIOLAB_BUILD_BENCH=OFF >/dev/null
