@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
+#include "imaging/SecondPhaseTest.h"
 #include "imaging/Thresholds.h"
 
 namespace petiolab::imaging {
@@ -44,10 +47,43 @@ void removeSmall(cv::Mat& mask, double minArea) {
             if (!keep[static_cast<size_t>(lab[c])]) m[c] = 0;
     }
 }
+// Rings by distance from the outline (holes' outlines count too); `small` is
+// the bundle mask on the working grid.
+std::vector<RadialRing> radialRings(const WorkingGrid& grid, const cv::Mat& small, int rings) {
+    cv::Mat fromOutline;
+    cv::distanceTransform(grid.mask, fromOutline, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    double dmax = 0;
+    cv::minMaxLoc(fromOutline, nullptr, &dmax);
+    const int nRings = std::max(1, rings);
+    std::vector<RadialRing> out(static_cast<size_t>(nRings));
+    const double step = dmax / nRings;
+    const double lengthUnit = grid.h;
+    const double cellArea = grid.h * grid.h;  // grid.h is in m, or in px without a scale
+    for (int i = 0; i < nRings; ++i) {
+        out[static_cast<size_t>(i)].inner = i * step * lengthUnit;
+        out[static_cast<size_t>(i)].outer = (i + 1) * step * lengthUnit;
+    }
+    for (int r = 0; r < grid.mask.rows; ++r)
+        for (int c = 0; c < grid.mask.cols; ++c) {
+            if (!grid.mask.at<uchar>(r, c)) continue;
+            const int i = std::min(nRings - 1, static_cast<int>(fromOutline.at<float>(r, c) / std::max(step, 1e-9)));
+            out[static_cast<size_t>(i)].sectionArea += cellArea;
+            if (small.at<uchar>(r, c)) out[static_cast<size_t>(i)].bundleArea += cellArea;
+        }
+    for (auto& ring : out) ring.ratio = ring.sectionArea > 0 ? ring.bundleArea / ring.sectionArea : 0.0;
+    return out;
+}
+
+std::string roundedPx(double v) {
+    std::ostringstream s;
+    s.precision(3);
+    s << v;
+    return s.str();
+}
 }  // namespace
 
 BundleSegmentation BundleSegmenter::segment(const cv::Mat& grey, const cv::Mat& section, double dx, double dy,
-                                            bool scaleKnown, const WorkingGrid& grid,
+                                            bool scaleKnown, const WorkingGrid& grid, double sectionContrast,
                                             const SectionAnalyzerOptions& options) {
     BundleSegmentation out;
     out.mask = cv::Mat::zeros(section.size(), CV_8U);
@@ -62,9 +98,26 @@ BundleSegmentation BundleSegmenter::segment(const cv::Mat& grey, const cv::Mat& 
         out.warnings.push_back("no pixel size: bundle smoothing and noise limit fall back to 2 px and 0.02 % of the section");
     }
 
-    // Work in the section's box (plus a margin for the blur).
-    const int margin = static_cast<int>(std::ceil(3.0 * sigmaPx)) + 2;
+    // No bundles at all (a uniform interior, a section too thin): zero
+    // bundles and zero ratio, with the rings still describing the section.
+    const auto none = [&](const std::string& why) {
+        out.warnings.push_back(why);
+        out.areaRatio = 0.0;
+        out.labels = cv::Mat::zeros(grid.mask.size(), CV_32S);
+        out.rings = radialRings(grid, cv::Mat::zeros(grid.mask.size(), CV_8U), options.radialRings);
+        return out;
+    };
+
+    // Work in the section's box (plus a margin for the blur). The kernel is
+    // checked before anything is allocated: a pixel size given in the wrong
+    // unit (µm for nm) made it 10^6 px wide and ended in bad_alloc.
     const cv::Rect box = grid.roiPx;
+    const double boxSide = std::max(box.width, box.height);
+    if (!std::isfinite(sigmaPx) || sigmaPx > boxSide)
+        return none("the bundle smoothing (" + roundedPx(options.bundleSmoothSigma_um) + " µm) is " +
+                    roundedPx(sigmaPx) + " px, wider than the section (" + roundedPx(boxSide) +
+                    " px across): implausible pixel size; no vascular bundles analysed");
+    const int margin = static_cast<int>(std::ceil(3.0 * sigmaPx)) + 2;
     const cv::Rect wide = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
                           cv::Rect(0, 0, grey.cols, grey.rows);
     cv::Mat img;
@@ -74,13 +127,15 @@ BundleSegmentation BundleSegmenter::segment(const cv::Mat& grey, const cv::Mat& 
     cv::Mat inside = section(wide).clone();
     const int erode = static_cast<int>(std::ceil(2.0 * sigmaPx)) + 1;
     cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * erode + 1, 2 * erode + 1)));
-    if (cv::countNonZero(inside) < 16) {
-        out.warnings.push_back("section too thin to look for vascular bundles");
-        return out;
-    }
+    if (cv::countNonZero(inside) < 16) return none("section too thin to look for vascular bundles");
     if (options.bundleThreshold) {
         out.threshold = *options.bundleThreshold;
     } else {
+        const SecondPhase phase = SecondPhaseTest::evaluate(img, inside, sectionContrast, options.minBundleSeparation,
+                                                            options.minBundleContrast);
+        out.separation = phase.separation;
+        out.contrast = phase.contrast;
+        if (!phase.present) return none(phase.note);
         // Start from the intermeans level, then move to the grey level of the
         // bundles' own edges: the gradient-weighted mean intensity in a band
         // around the first boundary (Kittler, Illingworth, Föglein & Paler
@@ -202,27 +257,7 @@ BundleSegmentation BundleSegmenter::segment(const cv::Mat& grey, const cv::Mat& 
         }
     }
 
-    // Rings by distance from the outline (holes' outlines count too).
-    cv::Mat fromOutline;
-    cv::distanceTransform(grid.mask, fromOutline, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    double dmax = 0;
-    cv::minMaxLoc(fromOutline, nullptr, &dmax);
-    const int nRings = std::max(1, options.radialRings);
-    out.rings.resize(static_cast<size_t>(nRings));
-    const double step = dmax / nRings;
-    const double lengthUnit = grid.h;
-    for (int i = 0; i < nRings; ++i) {
-        out.rings[static_cast<size_t>(i)].inner = i * step * lengthUnit;
-        out.rings[static_cast<size_t>(i)].outer = (i + 1) * step * lengthUnit;
-    }
-    for (int r = 0; r < grid.mask.rows; ++r)
-        for (int c = 0; c < grid.mask.cols; ++c) {
-            if (!grid.mask.at<uchar>(r, c)) continue;
-            const int i = std::min(nRings - 1, static_cast<int>(fromOutline.at<float>(r, c) / std::max(step, 1e-9)));
-            out.rings[static_cast<size_t>(i)].sectionArea += cellAreaPhys;
-            if (small.at<uchar>(r, c)) out.rings[static_cast<size_t>(i)].bundleArea += cellAreaPhys;
-        }
-    for (auto& ring : out.rings) ring.ratio = ring.sectionArea > 0 ? ring.bundleArea / ring.sectionArea : 0.0;
+    out.rings = radialRings(grid, small, options.radialRings);
     return out;
 }
 

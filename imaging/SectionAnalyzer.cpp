@@ -16,6 +16,34 @@
 
 namespace petiolab::imaging {
 
+namespace {
+// A petiole or stem is between a tenth of a millimetre and some centimetres
+// across. A section outside [0.05 mm, 0.5 m] means the pixel size is in the
+// wrong unit (a sidecar's nm read as µm, a typo in --pixel-size-um).
+constexpr double kMinPlausibleDiameter_m = 5e-5, kMaxPlausibleDiameter_m = 0.5;
+
+void checkPlausibleSize(SectionResult& r) {
+    const double d = 2.0 * r.geometry.rEqualArea;
+    if (d >= kMinPlausibleDiameter_m && d <= kMaxPlausibleDiameter_m) return;
+    std::ostringstream s;
+    s.precision(3);
+    s << "implausible section size: " << d * 1e3 << " mm across (equal-area diameter) with a pixel size of "
+      << r.scale.dx_m * 1e6 << " µm from " << r.scale.source << "; a petiole is 0.05 to 500 mm across: check the "
+      << "pixel size and its unit";
+    r.warn(s.str());
+    r.quality = "poor";
+}
+
+// |mean(section) − mean(background)| over the analysed rows, in the image's
+// grey levels: the yardstick the bundle step measures its contrast against.
+double sectionContrast(const SectionSegmentation& seg) {
+    const cv::Mat section = seg.mask.rowRange(0, seg.smoothed.rows);
+    const cv::Mat background = section == 0;
+    if (cv::countNonZero(section) == 0 || cv::countNonZero(background) == 0) return 0.0;
+    return std::abs(cv::mean(seg.smoothed, section)[0] - cv::mean(seg.smoothed, background)[0]);
+}
+}  // namespace
+
 SectionResult SectionAnalyzer::analyze(const cv::Mat& image, const PixelScale& scaleIn, Feedback& feedback,
                                        const std::string& label) const {
     SectionResult r;
@@ -54,6 +82,7 @@ SectionResult SectionAnalyzer::analyze(const cv::Mat& image, const PixelScale& s
     // 2. Geometry (full resolution, exact pixel moments).
     r.geometry = measureMask(r.sectionMask, frame);
     r.contours = maskContours(r.sectionMask, frame);
+    if (r.scaleKnown) checkPlausibleSize(r);
     feedback.setProgress(0.25);
 
     // 3. Working grid: centre-line, wall thickness, bundle labels.
@@ -91,18 +120,30 @@ SectionResult SectionAnalyzer::analyze(const cv::Mat& image, const PixelScale& s
     feedback.setProgress(0.8);
     feedback.throwIfCancelled();
 
-    // 5. Vascular bundles.
+    // 5. Vascular bundles. The geometry above never depends on this step: a
+    // failure here is a warning on a result that keeps its area, moments and K.
+    r.bundleAreaRatio = std::nan("");
     if (options_.analyseBundles) {
-        BundleSegmentation b = BundleSegmenter::segment(grey, r.sectionMask, dx, dy, r.scaleKnown, grid, options_);
-        r.bundleMask = b.mask;
-        r.bundleLabels = b.labels;
-        r.bundleThreshold = b.threshold;
-        r.bundleAreaRatio = b.areaRatio;
-        r.bundles = std::move(b.bundles);
-        r.radial = std::move(b.rings);
-        for (const auto& w : b.warnings) r.warn(w);
-    } else {
-        r.bundleAreaRatio = std::nan("");
+        try {
+            const double contrast = sectionContrast(seg);
+            BundleSegmentation b =
+                BundleSegmenter::segment(grey, r.sectionMask, dx, dy, r.scaleKnown, grid, contrast, options_);
+            r.bundleMask = b.mask;
+            r.bundleLabels = b.labels;
+            r.bundleThreshold = b.threshold;
+            r.bundleAreaRatio = b.areaRatio;
+            r.bundlePhaseSeparation = b.separation;
+            r.bundlePhaseContrast = b.contrast;
+            r.bundles = std::move(b.bundles);
+            r.radial = std::move(b.rings);
+            for (const auto& w : b.warnings) r.warn(w);
+        } catch (const CancelledError&) {
+            throw;
+        } catch (const Error& e) {
+            r.warn(std::string("vascular bundles not analysed: ") + e.what());
+        } catch (const cv::Exception& e) {
+            r.warn(std::string("vascular bundles not analysed: ") + e.err);
+        }
     }
     feedback.setProgress(1.0);
     return r;

@@ -29,6 +29,15 @@ struct SectionAnalyzerOptions {
     double minBundleArea_um2 = 1500.0;      // smaller bright blobs are noise (µm², never px)
     bool separateTouchingBundles = true;    // distance-transform watershed
     int radialRings = 5;                    // rings from the outline inwards
+    // A second phase must be there before bundles are looked for (see
+    // SecondPhaseTest.h): the class means inside the section this many pooled
+    // standard deviations apart (noise of any amplitude gives 2.64; the
+    // synthetic tip, middle and end sections 5.5 to 6), and at least this
+    // fraction of the section-to-background contrast (they: 0.39 to 0.52; a
+    // shaded or skewed single tissue, which can pass the first test, fails
+    // this one). Ignored with an explicit bundleThreshold.
+    double minBundleSeparation = 3.0;
+    double minBundleContrast = 0.1;
 
     // Centre-line and torsion.
     bool analyseCentreline = true;

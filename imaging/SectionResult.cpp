@@ -88,6 +88,8 @@ nlohmann::json detailsToJson(const SectionResult& r) {
             {"threshold", r.threshold},
             {"section_brighter", r.sectionBrighter},
             {"bundle_threshold", r.bundleThreshold},
+            {"bundle_phase_separation_sd", numberOrNull(r.bundlePhaseSeparation)},
+            {"bundle_phase_contrast", r.bundlePhaseContrast},
             {"torsion_cells", r.torsion.cells},
             {"torsion_holes", r.torsion.holes},
             {"centreline_endpoints", r.centreline.endpoints}, {"centreline_closed", r.centreline.closed}};

@@ -90,6 +90,10 @@ struct SectionResult {
     double threshold = 0.0;        // grey level used for the section
     bool sectionBrighter = true;
     double bundleThreshold = 0.0;
+    // The second-phase test of the bundle step (SecondPhaseTest.h): class
+    // separation in pooled sd and contrast as a fraction of the section's;
+    // 0 when the test did not run (explicit threshold, no bundle step).
+    double bundlePhaseSeparation = 0.0, bundlePhaseContrast = 0.0;
 
     cv::Mat sectionMask;           // CV_8U 0/255, image size
     cv::Mat bundleMask;            // CV_8U 0/255, image size
