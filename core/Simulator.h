@@ -47,7 +47,45 @@ struct SimulationResult {
     std::map<std::string, double> features;     // e.g. "peak_force_N", SI-free names carry units
     std::map<std::string, double> diagnostics;  // time step, speed-up, counts, wall time
     std::vector<std::string> warnings;          // e.g. "not quasi-static"
+    // False when the run failed its quasi-static check (even after the
+    // simulator's own reruns): its curve is kept for a look, but it carries no
+    // curve features, because inertia made them (an inertial spike is never a peak).
+    bool quasiStatic = true;
 };
+
+// A model parameter a simulator declares, so fitting/ finds it by its role
+// instead of spelling a solver's field name (the calibration's start, ranges
+// and identifiability need to know which parameter is a bond stiffness).
+struct ParameterSpec {
+    std::string name;         // ParameterSet key, e.g. "bond_normal_stiffness_N_per_m3"
+    std::string role;         // one of ParameterRole below, or empty
+    std::string unit;         // SI unit of the value ("N/m^3", "Pa", "1")
+    double low = 0.0;         // plausible range (SI)
+    double high = 0.0;
+    double nullValue = 0.0;   // the value that switches the parameter's effect off, where one exists
+    std::string description;
+};
+
+// The roles a calibration looks for (ParameterSpec::role).
+namespace ParameterRole {
+inline constexpr const char* BondNormalStiffness = "bond_normal_stiffness";  // N/m^3, sets E
+inline constexpr const char* BondShearStiffness = "bond_shear_stiffness";    // N/m^3, sets G with the above
+inline constexpr const char* BondNormalStrength = "bond_normal_strength";    // Pa, tensile / bending failure
+inline constexpr const char* BondShearStrength = "bond_shear_strength";      // Pa, shear / twist failure
+inline constexpr const char* BondRadiusScale = "bond_radius_scale";          // 1, bond radius / sphere radius
+inline constexpr const char* ContactShearModulus = "contact_shear_modulus";  // Pa, of the spheres' contacts
+inline constexpr const char* ParticleDiameter = "particle_diameter";         // m, 0 = the preset's
+inline constexpr const char* PoissonRatio = "poisson_ratio";                 // 1, of the tissue
+}  // namespace ParameterRole
+
+// Names of the results a calibration reads from any simulator, so sim/ and
+// fitting/ spell them once (a renamed key would otherwise fail only at run time).
+namespace SimulationKey {
+inline constexpr const char* GaugeLength_mm = "gauge_length_mm";                 // diagnostic: the formulas' length
+inline constexpr const char* BondNormalStressMax_Pa = "bond_normal_stress_max_Pa";  // diagnostic, at the end
+inline constexpr const char* BondShearStressMax_Pa = "bond_shear_stress_max_Pa";    // diagnostic, at the end
+inline constexpr const char* BrokenBondFraction = "broken_bond_fraction";        // feature
+}  // namespace SimulationKey
 
 class Simulator {
 public:
@@ -55,6 +93,11 @@ public:
     virtual SimulationResult run(const SimulationRequest& request, Feedback& feedback) = 0;
     // Part of every cache key: a new solver version invalidates cached runs.
     virtual std::string version() const = 0;
+    // False when the request's seed changes nothing (e.g. a lattice packing):
+    // runs that differ only by seed are then one run, simulated once.
+    virtual bool dependsOnSeed(const SimulationRequest&) const { return true; }
+    // The parameters it reads, with their roles and plausible ranges.
+    virtual std::vector<ParameterSpec> parameterSpecs() const { return {}; }
 };
 
 }  // namespace petiolab

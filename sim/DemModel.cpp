@@ -1,6 +1,8 @@
 #include "sim/DemModel.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "core/Error.h"
 #include "sim/LawRegistry.h"
@@ -9,16 +11,38 @@
 namespace petiolab::sim {
 
 ResolutionPreset resolutionPreset(const std::string& name) {
-    // Chosen by measurement (bench/dem_bending_bench, single thread, CPU time on a
-    // loaded machine): the 8 mm three-point bending of a 70 mm petiole at the study's
-    // 5 mm/s is loaded in 27 ms (speed-up 60, about 2.5 first-mode periods), which the
-    // solver's own check finds quasi-static and which gives the peak force of a run at
-    // half that speed within 1 %; coarse ~1.3 s CPU, default ~5.2 s CPU on one thread
-    // (after the step-loop rework; ~2.5 and ~7.7 s before).
-    if (name == "coarse") return {"coarse", 2.0e-3, PackingKind::HexagonalClosePacked, 0.027, 0.7, 1.0, 4.0};
-    if (name == "default" || name.empty()) return {"default", 1.5e-3, PackingKind::HexagonalClosePacked, 0.027, 0.7, 1.0, 4.0};
-    if (name == "fine") return {"fine", 1.0e-3, PackingKind::HexagonalClosePacked, 0.040, 0.7, 1.0, 4.0};
-    throw Error("unknown simulation preset '" + name + "' (known: coarse, default, fine)");
+    // Counts chosen so the study's 7 mm section gets the sizes measured before
+    // (bench/dem_bending_bench): 2, 1.5 and 1 mm. Loading periods chosen by
+    // measurement: at 6 periods a coarse bending run to 6 mm still rippled in its
+    // linear window (its slope 5 % off the slow run's), at 12 it did not; a coarse
+    // tension run of 8 axial periods failed the quasi-static check (a staircase
+    // of wave reflections), of 32 it passed.
+    ResolutionPreset p;
+    p.inertiaScale = 4.0;
+    if (name == "coarse") {
+        p.name = "coarse";
+        p.particlesAcross = 3.5;
+        p.loadingPeriods = 8.0;
+        p.wavePeriods = 24.0;
+    } else if (name == "default" || name.empty()) {
+        p.name = "default";
+        p.particlesAcross = 7.0 / 1.5;
+        p.loadingPeriods = 10.0;
+        p.wavePeriods = 32.0;
+    } else if (name == "fine") {
+        p.name = "fine";
+        p.particlesAcross = 7.0;
+        p.loadingPeriods = 12.0;
+        p.wavePeriods = 40.0;
+    } else {
+        throw Error("unknown simulation preset '" + name + "' (known: coarse, default, fine)");
+    }
+    return p;
+}
+
+double particleDiameter(const ResolutionPreset& preset, const SpecimenGeometry& g) {
+    const double area = sectionFor(g)->area();
+    return 2.0 * std::sqrt(area / std::numbers::pi) / preset.particlesAcross;
 }
 
 std::unique_ptr<SectionShape> sectionFor(const SpecimenGeometry& g) {

@@ -16,16 +16,28 @@
 namespace petiolab::sim {
 
 // Resolution / speed presets of DemSimulator (SimulationRequest::preset).
-// The loading speed-up of a test is chosen so that the simulated loading lasts
-// `loadingTime_s` (a few periods of the specimen's first bending mode, which is
-// the slowest of the three tests); `localDamping` is Cundall's alpha used when
-// the parameter set does not name one (it vanishes at equilibrium, so it does not
-// change a quasi-static answer, only how fast the run gets there).
+// Resolution is a number of particles across the section (its equal-area
+// diameter), so a 2 mm and a 6 mm petiole are modelled alike: a fixed sphere
+// size would make a thin specimen a chain of single spheres (issue 12). The
+// counts give the earlier fixed sizes on the study's 7 mm section (2, 1.5 and
+// 1 mm). The loading lasts `loadingPeriods` first natural periods of the
+// specimen in the tested mode (NaturalPeriod.h), so a soft or slender specimen
+// is loaded as slowly as a stiff one needs; `localDamping` is Cundall's alpha
+// used when the parameter set does not name one (it vanishes at equilibrium,
+// so it does not change a quasi-static answer, only how fast the run gets
+// there).
 struct ResolutionPreset {
     std::string name;
-    double diameter_m = 1e-3;
+    double particlesAcross = 3.5;
     PackingKind packing = PackingKind::HexagonalClosePacked;
-    double loadingTime_s = 0.016;
+    // Bending's first mode is damped by the spheres' local damping; the axial
+    // and torsional modes of the clamped tests are elastic waves that it barely
+    // touches, and each round trip adds a step of rho c v A to the force (a
+    // staircase curve), 1 / (2 N) of the force after N round trips: those tests
+    // get more periods.
+    double loadingPeriods = 8.0;       // bending
+    double wavePeriods = 24.0;         // tension, torsion
+    double loadingPeriodsFor(TestKind kind) const { return kind == TestKind::Bending ? loadingPeriods : wavePeriods; }
     double localDamping = 0.7;
     double massScale = 1.0;
     // Rotational inertia scaling: the bonds' rotational (twist/bend) stiffness sets
@@ -34,8 +46,17 @@ struct ResolutionPreset {
     // depend on inertia, so a quasi-static answer is unchanged (checked by the
     // speed-up test); only the spin of single spheres is slowed.
     double inertiaScale = 1.0;
+    // How often a run that fails the quasi-static check is rerun at half the
+    // speed-up before its features are withheld.
+    int quasiStaticReruns = 3;
+    // The particle diameter; 0 until resolved for a geometry (particleDiameter).
+    double diameter_m = 0.0;
 };
 ResolutionPreset resolutionPreset(const std::string& name);  // coarse, default, fine; throws Error
+
+// The diameter `preset` gives a specimen of this section: its equal-area
+// diameter over particlesAcross.
+double particleDiameter(const ResolutionPreset& preset, const SpecimenGeometry& geometry);
 
 struct DemModel {
     std::unique_ptr<DemWorld> world;

@@ -9,32 +9,30 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "sim/NaturalPeriod.h"
 #include "sim/RunOutputs.h"
 
 namespace petiolab::sim {
 
-DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& geometry,
-                        const SimulationProtocol& protocol, const DemRunSettings& s, Feedback& feedback) {
-    const auto start = std::chrono::steady_clock::now();
-    DemRunReport rep;
-    rep.preset = resolutionPreset(s.preset);
-    if (s.diameter_m > 0) rep.preset.diameter_m = s.diameter_m;
-    if (s.massScale > 0) rep.preset.massScale = s.massScale;
+namespace {
 
-    ModelParameters model = ModelParameters::fromParameterSet(parameters);
-    if (!parameters.values.count("local_damping")) model.localDamping = rep.preset.localDamping;
-    // The run's own setting first (CLI --packing), then the parameter set's option.
-    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
-    else if (!model.packing.empty()) rep.preset.packing = parsePackingKind(model.packing);
+// One attempt: a fresh model and test at `speedup` (0 = from the natural period).
+struct Attempt {
+    DemModel model;
+    std::unique_ptr<VirtualTest> test;
+    NaturalPeriodEstimate period;
+    VirtualTestOptions options;
+};
 
+Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, const SimulationProtocol& protocol,
+                const DemRunSettings& s, const ResolutionPreset& preset, double speedup) {
     PackingOptions po;
-    po.kind = rep.preset.packing;
-    po.diameter_m = rep.preset.diameter_m;
+    po.kind = preset.packing;
+    po.diameter_m = preset.diameter_m;
     po.seed = s.seed;
-    DemModel dm = buildDemModel(model, geometry, po, rep.preset.massScale, s.threads, rep.preset.inertiaScale);
-    rep.info = dm.info;
-
-    VirtualTestOptions vo;
+    Attempt a;
+    a.model = buildDemModel(model, geometry, po, preset.massScale, s.threads, preset.inertiaScale);
+    VirtualTestOptions& vo = a.options;
     vo.kind = protocol.kind;
     vo.labRate = protocol.rateSi > 0 ? protocol.rateSi : VirtualTestOptions::defaultLabRate(protocol.kind);
     vo.direction = protocol.direction == TwistDirection::None ? TwistDirection::Left : protocol.direction;
@@ -42,30 +40,91 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     vo.endDisplacement =
         protocol.endDisplacement > 0 ? protocol.endDisplacement : VirtualTestOptions::defaultEndDisplacement(protocol.kind);
     vo.curvePoints = s.curvePoints;
-    vo.rampFraction = s.rampFraction;
     if (s.fixtures == "mesh") vo.meshFixtures = true;
     else if (!s.fixtures.empty() && s.fixtures != "analytic")
         throw Error("unknown fixtures '" + s.fixtures + "' (known: analytic, mesh)");
+    const double freeLength =
+        protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLengthFor(geometry.length_m);
+    a.period = firstNaturalPeriod(*a.model.world, a.model.info, protocol.kind, freeLength);
+    // The loading lasts loadingPeriods natural periods; the ramp takes at least
+    // one of them, so the start excites the specimen no more than a slow lab
+    // start does.
     const double labDuration = vo.endDisplacement / vo.labRate;
-    vo.speedup = s.speedup > 0 ? s.speedup : std::max(1.0, labDuration / rep.preset.loadingTime_s);
-    rep.speedup = vo.speedup;
-    rep.meshFixtures = vo.meshFixtures;
-    VirtualTest test(*dm.world, dm.info, vo);
+    const double periods = preset.loadingPeriodsFor(protocol.kind);
+    const double loading = periods * a.period.period_s;
+    vo.speedup = speedup > 0 ? speedup : loading > 0 ? std::max(1.0, labDuration / loading) : 1.0;
+    vo.rampFraction = s.rampFraction >= 0 ? s.rampFraction : std::clamp(1.0 / periods, 0.05, 0.5);
+    vo.naturalPeriod_s = a.period.period_s;
+    a.test = std::make_unique<VirtualTest>(*a.model.world, a.model.info, vo);
+    return a;
+}
+
+std::string fmt3(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+}  // namespace
+
+DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& geometry,
+                        const SimulationProtocol& protocol, const DemRunSettings& s, Feedback& feedback) {
+    const auto start = std::chrono::steady_clock::now();
+    DemRunReport rep;
+    rep.preset = resolutionPreset(s.preset);
+    ModelParameters model = ModelParameters::fromParameterSet(parameters);
+    // The run's own size (CLI --resolution-mm), the parameter set's, the preset's count.
+    rep.preset.diameter_m = s.diameter_m > 0            ? s.diameter_m
+                            : model.particleDiameter_m > 0 ? model.particleDiameter_m
+                                                           : particleDiameter(rep.preset, geometry);
+    if (s.massScale > 0) rep.preset.massScale = s.massScale;
+
+    if (!parameters.values.count("local_damping")) model.localDamping = rep.preset.localDamping;
+    // The run's own setting first (CLI --packing), then the parameter set's option.
+    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
+    else if (!model.packing.empty()) rep.preset.packing = parsePackingKind(model.packing);
 
     std::unique_ptr<VtkSeries> vtk;
-    FrameCallback frames;
     if (!s.outDir.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(s.outDir, ec);
         if (ec) throw Error("cannot create the output folder: " + ec.message(), s.outDir.string());
-        if (s.vtkEvery > 0) {
-            vtk = std::make_unique<VtkSeries>(s.outDir / "vtk");
+    }
+    // A run that fails the quasi-static check is rerun at half the speed-up, up
+    // to the preset's limit, unless the user fixed the speed-up: its features
+    // would be inertia's, not the specimen's.
+    const int reruns = s.speedup > 0 ? 0 : std::max(0, s.quasiStaticReruns >= 0 ? s.quasiStaticReruns
+                                                                                : rep.preset.quasiStaticReruns);
+    std::vector<std::string> rerunNotes;
+    double speedup = s.speedup;
+    Attempt a;
+    for (int attempt = 0;; ++attempt) {
+        a = prepare(model, geometry, protocol, s, rep.preset, speedup);
+        FrameCallback frames;
+        if (!s.outDir.empty() && s.vtkEvery > 0) {
+            vtk = std::make_unique<VtkSeries>(s.outDir / "vtk");  // a rerun starts the series again
             frames = [&](const DemWorld& w, int) { vtk->addFrame(w); };
         }
+        rep.test = a.test->run(feedback, frames, s.vtkEvery, s.onSample);
+        rep.speedup = a.options.speedup;
+        if (rep.test.quasiStatic || attempt >= reruns) break;
+        rerunNotes.push_back("rerun at half the speed-up (" + fmt3(rep.speedup) + " -> " + fmt3(0.5 * rep.speedup) +
+                             "): " + rep.test.warnings.back());
+        speedup = 0.5 * rep.speedup;
+        feedback.message(rerunNotes.back());
     }
-    rep.test = test.run(feedback, frames, s.vtkEvery, s.onSample);
+    if (!rerunNotes.empty()) {
+        rep.test.warnings.insert(rep.test.warnings.begin(), rerunNotes.begin(), rerunNotes.end());
+        if (!rep.test.quasiStatic)
+            rep.test.warnings.push_back("still not quasi-static after " + std::to_string(rerunNotes.size()) +
+                                        " rerun(s): its features are inertia's, not the specimen's");
+    }
+    DemModel& dm = a.model;
+    rep.info = dm.info;
+    rep.meshFixtures = a.options.meshFixtures;
     rep.events = dm.world->breakEvents();
     rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const VirtualTestOptions& vo = a.options;
 
     auto& d = rep.diagnostics;
     d = rep.test.diagnostics;
@@ -82,6 +141,11 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["threads"] = s.threads;
     d["seed"] = static_cast<double>(s.seed);
     d["wall_time_s"] = rep.wall_s;
+    d["quasi_static_reruns"] = static_cast<double>(rerunNotes.size());
+    d["natural_period_s"] = a.period.period_s;
+    d["loading_periods"] = a.period.period_s > 0 ? rep.test.diagnostics.at("simulated_time_s") / a.period.period_s : 0.0;
+    d["affine_youngs_modulus_Pa"] = a.period.youngs_Pa;
+    d["affine_shear_modulus_Pa"] = a.period.shear_Pa;
     d["neighbor_rebuilds"] = dm.world->neighborRebuilds();
     const double steps = rep.test.diagnostics.at("steps");
     d["steps_per_s"] = rep.wall_s > 0 ? steps / rep.wall_s : 0.0;
@@ -95,7 +159,7 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["energy_dissipated_J"] = e.externalWork - e.kinetic() - e.bondStrain - e.contactStrain;
     d["memory_bytes_per_particle"] = static_cast<double>(dm.world->memoryBytes()) / std::max(1, dm.info.particles);
     // The length the lab's formulas see: between the clamps (tension, torsion) or the span.
-    d["gauge_length_mm"] = (protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLength_m) * 1e3;
+    d[SimulationKey::GaugeLength_mm] = (protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLengthFor(geometry.length_m)) * 1e3;
     // Stresses the intact bonds carry at the end: the scale on which bond
     // strengths act, so a calibration can choose strength ranges that break
     // bonds (the study's strengths never do, DESIGN.md).
@@ -114,8 +178,8 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
         };
         d["bond_normal_stress_p90_Pa"] = quantile(sn, 0.9);
         d["bond_shear_stress_p90_Pa"] = quantile(st, 0.9);
-        d["bond_normal_stress_max_Pa"] = quantile(sn, 1.0);
-        d["bond_shear_stress_max_Pa"] = quantile(st, 1.0);
+        d[SimulationKey::BondNormalStressMax_Pa] = quantile(sn, 1.0);
+        d[SimulationKey::BondShearStressMax_Pa] = quantile(st, 1.0);
     }
 
     if (!s.outDir.empty()) {

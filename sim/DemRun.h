@@ -17,7 +17,7 @@ namespace petiolab::sim {
 struct DemRunSettings {
     std::string preset = "default";  // resolution / speed preset (coarse, default, fine)
     double diameter_m = 0.0;         // 0 = the preset's
-    double speedup = 0.0;            // 0 = from the preset's loading time
+    double speedup = 0.0;            // 0 = the preset's number of natural periods
     double massScale = 0.0;          // 0 = the preset's
     std::string packing;             // empty = the preset's
     std::string fixtures = "analytic";  // bending supports and indenter: "analytic" cylinders or "mesh"
@@ -26,7 +26,12 @@ struct DemRunSettings {
     std::filesystem::path outDir;    // empty = write nothing
     long vtkEvery = 0;               // steps between VTK frames; 0 = no VTK
     int curvePoints = 500;
-    double rampFraction = 0.05;      // the loading speed's start-up ramp (VirtualTestOptions::rampFraction)
+    // The loading speed's start-up ramp (VirtualTestOptions::rampFraction);
+    // negative = one natural period of the loading (1 / the preset's periods).
+    double rampFraction = -1.0;
+    // Reruns at half the speed-up of a run that is not quasi-static; negative =
+    // the preset's. None when `speedup` is given (the user fixed it).
+    int quasiStaticReruns = -1;
     // Live view: called after every curve sample, on the running thread. Not part
     // of a run's identity (the calibration cache ignores it).
     SampleCallback onSample;

@@ -24,7 +24,14 @@ public:
     // Part of every cached run's key: bump it whenever a change alters the numbers
     // of a run, even in the last bits (1.2: bonds after each slab's contacts, in lanes;
     // the loading speed ramps up over the first 5 % of the loading).
-    std::string version() const override { return "petiolab-dem 1.2 (hertz-mindlin + bonding-v2)"; }
+    // 1.3: particles sized by the section, loading by natural periods, reruns of
+    // runs that are not quasi-static.
+    std::string version() const override { return "petiolab-dem 1.3 (hertz-mindlin + bonding-v2)"; }
+    // Only a random packing draws from the seed; a lattice is the same for every seed.
+    bool dependsOnSeed(const SimulationRequest& request) const override;
+    // The bonded-particle model's parameters by role (core/Simulator.h), ranges
+    // wide enough for any petiole-like tissue.
+    std::vector<ParameterSpec> parameterSpecs() const override;
     // The report of the run that finished last (on any thread); a copy.
     DemRunReport lastReport() const;
 

@@ -1,5 +1,6 @@
 #include "sim/ModelParameters.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <map>
@@ -38,6 +39,7 @@ const std::vector<Field>& fields() {
         {"bond_disk_scale", [](ModelParameters& m) -> double& { return m.bondDiskScale; }},
         {"bond_damping_ratio", [](ModelParameters& m) -> double& { return m.bondDampingRatio; }},
         {"local_damping", [](ModelParameters& m) -> double& { return m.localDamping; }},
+        {"particle_diameter_m", [](ModelParameters& m) -> double& { return m.particleDiameter_m; }},
         {"rayleigh_fraction", [](ModelParameters& m) -> double& { return m.rayleighFraction; }},
         {"bond_step_fraction", [](ModelParameters& m) -> double& { return m.bondStepFraction; }},
     };
@@ -94,6 +96,8 @@ ModelParameters ModelParameters::fromParameterSet(const ParameterSet& set) {
     positive(m.bondDiskScale, "bond_disk_scale");
     positive(m.rayleighFraction, "rayleigh_fraction");
     positive(m.bondStepFraction, "bond_step_fraction");
+    if (!(m.particleDiameter_m >= 0.0) || !std::isfinite(m.particleDiameter_m))
+        throw Error("parameter set '" + set.name + "': particle_diameter_m must be positive (or 0 for the preset's)");
     if (m.localDamping < 0.0 || m.localDamping >= 1.0)
         throw Error("parameter set '" + set.name + "': local_damping must lie in [0, 1)");
     return m;

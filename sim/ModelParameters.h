@@ -29,6 +29,11 @@ struct ModelParameters {
     double bondDiskScale = 1.17;
     double bondDampingRatio = 0.0;
     // Numerics.
+    // Sphere size; 0 = the resolution preset's count across the section. A
+    // calibration fixes it for a whole study: the modulus of a bond network is
+    // S_n times the sphere size times a shape factor, so specimens of one study
+    // modelled with different sizes would differ in stiffness by construction.
+    double particleDiameter_m = 0.0;
     double localDamping = 0.0;        // Cundall alpha, off by default
     double rayleighFraction = 0.2;    // of the Rayleigh step
     double bondStepFraction = 0.5;    // of the (Gershgorin, conservative) bond stability bound

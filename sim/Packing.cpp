@@ -27,11 +27,10 @@ PackingKind parsePackingKind(const std::string& t) {
 
 namespace {
 
-void lattice(const SectionShape& s, double L, const PackingOptions& o, Packing& out) {
+void lattice(const SectionShape& s, double L, const PackingOptions& o, double inset, Packing& out) {
     const double r = 0.5 * o.diameter_m;
     double y0, y1, z0, z1;
     s.bounds(y0, y1, z0, z1);
-    const double inset = o.insetFraction * r;
     auto keep = [&](const Vec3& c) {
         if (c.x() < r * 0.999 || c.x() > L - r * 0.999) return;
         if (!s.contains(c.y(), c.z(), inset)) return;
@@ -152,14 +151,62 @@ void randomDense(const SectionShape& s, double L, const PackingOptions& o, Packi
     out.bondTolerance = 0.05;  // random: bond near neighbours within 5 % of the radius sum
 }
 
+// J / A of the section: mean (y^2 + z^2) over a fine grid of its points,
+// about their centroid (the shapes are centred on theirs; the grid's own is
+// used so a coarse grid does not shift it).
+double polarMomentPerArea(const SectionShape& s) {
+    double y0, y1, z0, z1;
+    s.bounds(y0, y1, z0, z1);
+    const int n = 400;
+    double sy = 0, sz = 0, s2 = 0, count = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double y = y0 + (y1 - y0) * (i + 0.5) / n, z = z0 + (z1 - z0) * (j + 0.5) / n;
+            if (!s.contains(y, z, 0.0)) continue;
+            sy += y, sz += z, s2 += y * y + z * z, count += 1;
+        }
+    if (count == 0) return 0.0;
+    return s2 / count - (sy * sy + sz * sz) / (count * count);
+}
+
+double meanSquaredRadius(const Packing& p) {
+    double sy = 0, sz = 0, s2 = 0;
+    for (const Vec3& c : p.centres) sy += c.y(), sz += c.z(), s2 += c.y() * c.y() + c.z() * c.z();
+    const double n = static_cast<double>(p.centres.size());
+    return n > 0 ? s2 / n - (sy * sy + sz * sz) / (n * n) : 0.0;
+}
+
 }  // namespace
 
 Packing packExtrudedSection(const SectionShape& section, double length_m, const PackingOptions& o) {
     if (!(o.diameter_m > 0.0)) throw Error("the particle diameter (resolution) must be positive");
     if (!(length_m > 2 * o.diameter_m)) throw Error("the specimen must be longer than two particle diameters");
     Packing out;
-    if (o.kind == PackingKind::RandomDense) randomDense(section, length_m, o, out);
-    else lattice(section, length_m, o, out);
+    const double r = 0.5 * o.diameter_m;
+    if (o.kind == PackingKind::RandomDense) {
+        randomDense(section, length_m, o, out);
+    } else if (!o.matchSecondMoment) {
+        lattice(section, length_m, o, o.insetFraction * r, out);
+    } else {
+        // The inset whose centres come closest to the section's J / A; the
+        // usual half radius wins ties (it keeps the spheres inside the outline).
+        const double target = polarMomentPerArea(section);
+        double bestError = 0;
+        bool first = true;
+        for (int k = 0; k <= 40; ++k) {
+            const double f = k <= 20 ? 0.5 - 0.05 * k : 0.5 + 0.05 * (k - 20);  // 0.5 first, then out, then in
+            if (f < -0.5 - 1e-9 || f > 1.5 + 1e-9) continue;
+            Packing trial;
+            lattice(section, length_m, o, f * r, trial);
+            if (trial.centres.size() < 2) continue;
+            const double err = std::abs(meanSquaredRadius(trial) - target);
+            if (first || err < bestError - 1e-12 * target) {
+                bestError = err;
+                out = std::move(trial);
+                first = false;
+            }
+        }
+    }
     if (out.centres.size() < 2)
         throw Error("the section is too small for the resolution: fewer than two spheres fit");
     return out;

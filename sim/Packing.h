@@ -22,6 +22,14 @@ struct PackingOptions {
     std::uint64_t seed = 1;       // random packing only
     double polydispersity = 0.1;  // random packing: radii uniform in r (1 +- p)
     double insetFraction = 0.5;   // centres at least this many radii inside the outline
+    // Lattices: instead of insetFraction, the inset (from -0.5 to +1.5 radii)
+    // whose kept centres have the section's own polar second moment per area,
+    // mean(y^2 + z^2) = J / A. A few spheres across, centres kept 0.5 radii
+    // inside a circle sit nearer the axis than its area does (mean r^2 of a
+    // 3.5-across packing 27 % short), so the model's bending and torsion were
+    // softer than its tension predicts by that much: a discretisation error,
+    // not physics. Matching J / A removes most of it.
+    bool matchSecondMoment = true;
 };
 
 struct Packing {

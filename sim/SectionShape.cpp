@@ -58,6 +58,8 @@ bool PolygonSection::contains(double y, double z, double inset) const {
         const double dy = y - (yj + t * ey), dz = z - (zj + t * ez);
         d2 = std::min(d2, dy * dy + dz * dz);
     }
+    // A negative inset admits points within |inset| outside the outline.
+    if (inset < 0) return inside || d2 <= inset * inset;
     return inside && d2 >= inset * inset;
 }
 
@@ -98,14 +100,20 @@ bool MaskSection::tissueAt(double y, double z) const {
 }
 
 bool MaskSection::contains(double y, double z, double inset) const {
-    if (!tissueAt(y, z)) return false;
-    if (inset <= 0) return true;
     // Sample a ring at the inset distance: good enough at the particle scale.
+    // Inside: every ring point is tissue; a negative inset admits a point
+    // with any tissue on its ring.
+    if (inset == 0) return tissueAt(y, z);
+    if (inset > 0 && !tissueAt(y, z)) return false;
+    if (inset < 0 && tissueAt(y, z)) return true;
+    const double d = std::abs(inset);
     for (int k = 0; k < 16; ++k) {
         const double a = 2 * std::numbers::pi * k / 16;
-        if (!tissueAt(y + inset * std::cos(a), z + inset * std::sin(a))) return false;
+        const bool t = tissueAt(y + d * std::cos(a), z + d * std::sin(a));
+        if (inset > 0 && !t) return false;
+        if (inset < 0 && t) return true;
     }
-    return true;
+    return inset > 0;
 }
 
 void MaskSection::bounds(double& yMin, double& yMax, double& zMin, double& zMax) const {

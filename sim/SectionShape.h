@@ -12,7 +12,8 @@ namespace petiolab::sim {
 class SectionShape {
 public:
     virtual ~SectionShape() = default;
-    // True when (y, z) lies inside and at least `inset` from the boundary.
+    // True when (y, z) lies inside and at least `inset` from the boundary; a
+    // negative inset: inside, or outside by at most -inset.
     virtual bool contains(double y, double z, double inset) const = 0;
     // Bounding box: yMin, yMax, zMin, zMax.
     virtual void bounds(double& yMin, double& yMax, double& zMin, double& zMax) const = 0;

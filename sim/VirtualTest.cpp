@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "core/Error.h"
+#include <cstdlib>
+#include <cstdio>
 
 namespace petiolab::sim {
 
@@ -53,8 +55,7 @@ void VirtualTest::setLoadingSpeed(double speed) {
 void VirtualTest::setUpClamps() {
     const Particles& p = world_.particles();
     const double L = info_.length_m;
-    // The lab grips 10 mm of a 70 mm petiole; a short model keeps the same proportion.
-    o_.clampLength_m = std::min(o_.clampLength_m, L / 7.0);
+    o_.clampLength_m = o_.clampLengthFor(L);
     if (!(o_.clampLength_m > 0.0) || 2 * o_.clampLength_m >= L)
         throw Error("the clamp length must be positive and leave a free length between the clamps");
     KinematicGroup lower, upper;
@@ -228,23 +229,26 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     r.features["broken_bonds_shear"] = shear;
     r.features["broken_bond_fraction"] = world_.bonds().empty() ? 0.0 : double(normal + shear) / world_.bonds().size();
 
-    // Quasi-static checks over the second half of the loading; when bonds broke,
-    // of the loading up to the peak: the features come from there, and the
-    // release after a fracture is dynamic by nature (the lab's specimen snaps too).
-    const bool broke = normal + shear > 0;
-    const std::size_t checkEnd = broke && ip + 1 < c.x.size() ? ip + 1 : c.x.size();
-    double kin = 0.0, num = 0.0, den = 0.0;
-    for (std::size_t i = checkEnd / 2; i < checkEnd; ++i) {
-        if (r.externalWork_J[i] > 0) kin = std::max(kin, r.kineticEnergy_J[i] / r.externalWork_J[i]);
-        num += std::abs(c.y[i] - r.partner[i]);
-        den += std::abs(c.y[i]);
-    }
-    const double imbalance = den > 0 ? num / den : 0.0;
+    if (getenv("PL_DBG")) for (std::size_t i = 0; i < c.x.size(); i += 25) fprintf(stderr, "t=%.4g x=%.4g y=%.4g p=%.4g\n", r.time_s[i], c.x[i], c.y[i], r.partner[i]);
+    // Quasi-static check (QuasiStaticCheck.h) where the features are read.
+    const double firstBreak = world_.breakEvents().empty() ? -1.0 : world_.breakEvents().front().time_s;
+    const QuasiStaticVerdict qs =
+        checkQuasiStatic(c.y, r.partner, r.time_s, r.kineticEnergy_J, r.externalWork_J, ip, firstBreak,
+                         std::max(rampTime_s_, o_.checkFromPeriods * o_.naturalPeriod_s), o_.naturalPeriod_s > 0.0,
+                         o_.quasiStatic);
+    const std::size_t checkStart = qs.from, checkEnd = qs.to;
+    const double kin = qs.kineticRatio, imbalance = qs.imbalance;
     r.diagnostics["kinetic_to_external_work_ratio"] = kin;
     r.diagnostics["end_force_imbalance_ratio"] = imbalance;
+    r.diagnostics["end_force_imbalance_after_first_break_ratio"] = qs.damageImbalance;
     // Dimensioned keys carry their unit (lab units, like the features).
-    if (o_.kind == TestKind::Torsion) r.diagnostics["quasi_static_check_to_deg"] = c.x[checkEnd - 1] * 180.0 / std::numbers::pi;
-    else r.diagnostics["quasi_static_check_to_mm"] = c.x[checkEnd - 1] * 1e3;
+    if (o_.kind == TestKind::Torsion) {
+        r.diagnostics["quasi_static_check_from_deg"] = c.x[checkStart] * 180.0 / std::numbers::pi;
+        r.diagnostics["quasi_static_check_to_deg"] = c.x[checkEnd - 1] * 180.0 / std::numbers::pi;
+    } else {
+        r.diagnostics["quasi_static_check_from_mm"] = c.x[checkStart] * 1e3;
+        r.diagnostics["quasi_static_check_to_mm"] = c.x[checkEnd - 1] * 1e3;
+    }
     r.diagnostics["steps"] = static_cast<double>(steps_);
     r.diagnostics["time_step_s"] = world_.timeStep();
     r.diagnostics["simulated_time_s"] = world_.time();
@@ -253,16 +257,8 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     r.diagnostics[angular ? "loading_speed_lab_rad_per_s" : "loading_speed_lab_m_per_s"] = o_.labRate;
     r.diagnostics["speedup"] = o_.speedup;
     r.diagnostics["speed_ramp_s"] = rampTime_s_;
-    r.quasiStatic = kin <= o_.maxKineticRatio && imbalance <= o_.maxImbalance;
-    if (!r.quasiStatic) {
-        char buf[256];
-        std::snprintf(buf, sizeof buf,
-                      "run was not quasi-static%s: kinetic/external work %.3g (limit %.3g), end-reaction imbalance %.3g "
-                      "(limit %.3g); lower the speed-up",
-                      checkEnd < c.x.size() ? " before its peak" : "", kin, o_.maxKineticRatio, imbalance,
-                      o_.maxImbalance);
-        r.warnings.push_back(buf);
-    }
+    r.quasiStatic = qs.pass;
+    if (!r.quasiStatic) r.warnings.push_back(qs.warning);
     return r;
 }
 

@@ -5,10 +5,9 @@
 //  bending  - two cylindrical supports under the specimen, a cylindrical indenter
 //             pressed down at mid-span (analytic walls).
 // Quasi-static control: the loading speed is the lab speed times `speedup`, and
-// the masses may be scaled; the run measures whether it stayed quasi-static (kinetic
-// energy over external work, and the balance of the reactions at the two ends, over
-// the second half of the loading, or of the loading up to the peak when bonds broke)
-// and warns when it did not.
+// the masses may be scaled; the run measures whether it stayed quasi-static
+// (QuasiStaticCheck.h) and warns when it did not.
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -19,6 +18,7 @@
 #include "core/TestRecord.h"
 #include "core/Specimen.h"
 #include "sim/DemWorld.h"
+#include "sim/QuasiStaticCheck.h"
 #include "sim/SpecimenBuilder.h"
 
 namespace petiolab::sim {
@@ -43,9 +43,17 @@ struct VirtualTestOptions {
     // no stress wave from an impulsive start); the run is lengthened by half the
     // ramp so it still reaches endDisplacement. 0 = start at full speed.
     double rampFraction = 0.05;
-    // Quasi-static thresholds: warn above these.
-    double maxKineticRatio = 0.05;
-    double maxImbalance = 0.10;
+    // The specimen's first natural period in the loaded mode (NaturalPeriod.h),
+    // when known: the quasi-static check then covers the whole loading from
+    // max(the ramp's end, checkFromPeriods periods) to the end (or the peak),
+    // where the features come from; otherwise only its second half.
+    double naturalPeriod_s = 0.0;
+    double checkFromPeriods = 1.5;
+    QuasiStaticLimits quasiStatic;  // warn (and fail the check) above these
+
+    // The gripped length on a specimen of this length: the lab grips 10 mm of a
+    // 70 mm petiole, a short model keeps the same proportion.
+    double clampLengthFor(double length_m) const { return std::min(clampLength_m, length_m / 7.0); }
 
     static double defaultLabRate(TestKind k);        // 0.05 mm/s, 360 deg/min, 5 mm/s (the study)
     static double defaultEndDisplacement(TestKind k);

@@ -1,5 +1,6 @@
 #include "app/cli/CalibrateCommand.h"
 
+#include <cmath>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -17,19 +18,18 @@ namespace {
 
 struct CalibrateOptions {
     std::filesystem::path study;
-    std::string targets = "bending.peak_force_N";
-    std::string factors;   // names; default the five bond factors
-    std::string ranges;    // name:low:high,...
-    std::string holdout = "tension,torsion";
+    std::string targets;   // empty: every test kind's slope, peak and peak position
+    std::string factors;   // names of the factors given in --ranges
+    std::string ranges = "data";  // data | study | name:low:high,...
+    std::string holdout = "auto";
     std::string base = "study-calibrated";
     std::string preset = "coarse";
     int replicates = 1;
     int jobs = 0;
     std::uint64_t seed = 1;
-    double radius_mm = 0.0;  // 0 = equal-area circle of the study's section records
-    bool noStrengths = false;
+    double radius_mm = 0.0;  // 0 = the study's sections
     std::string packing;  // empty = the resolution preset's
-    bool crossValidate = false;
+    bool noIdentifiability = false;
     bool json = false;
 };
 
@@ -42,32 +42,29 @@ std::vector<std::string> splitList(const std::string& text) {
     return out;
 }
 
-// A bare kind in --holdout means the features the study validated on: the
-// peak, and the stiffness (tension) or the torsional modulus (torsion).
-std::vector<std::string> holdoutSpecs(const std::string& item) {
-    if (item.find('.') != std::string::npos) return {item};
-    if (item == "torsion") return {"torsion.peak_torque_Nmm", "torsion.G_MPa"};
-    return {item + ".peak_force_N", item + ".stiffness_N_per_mm"};
-}
-
 void run(const CalibrateOptions& o, CliContext& ctx) {
     CalibrationWorkflowOptions w;
     w.targets = splitList(o.targets);
-    w.holdout.clear();
-    for (const auto& h : splitList(o.holdout))
-        for (const auto& spec : holdoutSpecs(h)) w.holdout.push_back(spec);
-    if (!o.ranges.empty()) {
+    w.holdout = splitList(o.holdout);
+    if (w.holdout.empty()) w.holdout = {"auto"};
+    if (o.ranges == "data" || o.ranges == "study") {
+        w.ranges = o.ranges;
+        if (!o.factors.empty()) throw Error("--factors picks among the factors of an explicit --ranges name:low:high,...");
+    } else {
         w.factors = fitting::parseFactorList(o.ranges);
-    }
-    if (!o.factors.empty()) {
-        std::vector<fitting::CalibrationFactor> chosen;
-        for (const auto& name : splitList(o.factors)) {
-            bool found = false;
-            for (const auto& f : w.factors)
-                if (f.name == name) { chosen.push_back(f); found = true; }
-            if (!found) throw Error("--factors: '" + name + "' has no range; give it in --ranges name:low:high");
+        if (!o.factors.empty()) {
+            std::vector<fitting::CalibrationFactor> chosen;
+            for (const auto& name : splitList(o.factors)) {
+                bool found = false;
+                for (const auto& f : w.factors)
+                    if (f.name == name) {
+                        chosen.push_back(f);
+                        found = true;
+                    }
+                if (!found) throw Error("--factors: '" + name + "' has no range; give it in --ranges name:low:high");
+            }
+            w.factors = chosen;
         }
-        w.factors = chosen;
     }
     if (o.replicates < 1) throw Error("--replicates must be at least 1");
     w.base = sim::loadPreset(o.base);
@@ -82,11 +79,11 @@ void run(const CalibrateOptions& o, CliContext& ctx) {
     w.replicates = o.replicates;
     w.jobs = o.jobs;
     w.seed = o.seed;
-    if (o.radius_mm < 0) throw Error("--radius-mm must be positive (or 0 for the study's equal-area circle)");
+    if (o.radius_mm < 0 || !std::isfinite(o.radius_mm))
+        throw Error("--radius-mm must be positive (or 0 for the study's sections)");
     w.radius_m = o.radius_mm * 1e-3;
     w.radiusKind = "as given (--radius-mm)";
-    w.fitStrengths = !o.noStrengths;
-    w.crossValidate = o.crossValidate;
+    w.identifiability = !o.noIdentifiability;
 
     const Study study = loadStudy(o.study, true);
     sim::DemSimulator sim;
@@ -108,10 +105,15 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate the bonded-particle model on a study and validate it");
     cmd->add_option("study", o->study, "Study folder")->required();
     cmd->add_option("--targets", o->targets,
-                    "Calibration targets <test>.<feature>[:weight], comma separated (several: joint calibration)");
-    cmd->add_option("--factors", o->factors, "Factor names (default: the five bond factors)");
-    cmd->add_option("--ranges", o->ranges, "Factor ranges name:low:high,... in SI");
-    cmd->add_option("--holdout", o->holdout, "Held-out tests (kinds or <test>.<feature>)");
+                    "Calibration targets <test>.<feature>[:weight], comma separated (default: every test kind's slope, "
+                    "peak and position of the peak, weighted by the inverse variance of their group means)");
+    cmd->add_option("--ranges", o->ranges,
+                    "Factors and ranges: data (start and ranges from the study's moduli and strengths, default), "
+                    "study (the paper's Table 3) or name:low:high,... in SI");
+    cmd->add_option("--factors", o->factors, "Factor names among those of --ranges name:low:high,...");
+    cmd->add_option("--holdout", o->holdout,
+                    "Validation: auto (leave one test kind out, default), none, test kinds or <test>.<feature> "
+                    "(held out of the calibration), or a group part=..., moisture_group=..., direction=...");
     cmd->add_option("--base", o->base, "Preset with every other model parameter");
     cmd->add_option("--preset", o->preset, "Resolution preset: coarse, default, fine");
     cmd->add_option("--replicates", o->replicates, "Packing seeds per design point (pure error)");
@@ -119,13 +121,12 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--seed", o->seed, "Base seed");
     cmd->add_option("--radius-mm", o->radius_mm,
                     "Radius of the circular model section (mm); default: the equal-area circle of the study's "
-                    "section records");
+                    "sections (analysed images, else section records)");
     cmd->add_option("--packing", o->packing,
                     "Specimen packing hcp|sc|random (default: the preset's); replicates need random, a lattice "
                     "does not change with the seed");
-    cmd->add_flag("--no-strengths", o->noStrengths,
-                  "Do not fit the bond strengths when the stiffness optimum breaks no bond");
-    cmd->add_flag("--cross-validate", o->crossValidate, "Also calibrate on all tests but one, for each");
+    cmd->add_flag("--no-identifiability", o->noIdentifiability,
+                  "Skip the sensitivity runs at the optimum (no confidence intervals, no undetermined parameters)");
     cmd->add_flag("--json", o->json, "Machine-readable result on stdout");
     cmd->callback([o, &ctx] { run(*o, ctx); });
 }

@@ -12,6 +12,7 @@
 #include "app/cli/SteepestCommand.h"
 #include "app/cli/ReportCommand.h"
 #include "app/cli/StudyCommand.h"
+#include "app/cli/TruthStudyCommand.h"
 
 namespace petiolab::app {
 
@@ -31,6 +32,7 @@ void addAllCommands(CLI::App& app, CliContext& context) {
     addSteepestCommand(app, context);
     addReportCommand(app, context);
     addStudyCommand(app, context);
+    addTruthStudyCommand(app, context);
 }
 
 }  // namespace petiolab::app

@@ -30,7 +30,7 @@ struct SimulateOptions {
     double end = 0.0;
     std::string direction = "left";
     double speedup = 0.0;
-    double ramp = 0.05;
+    double ramp = -1.0;  // one natural period of the loading
     double massScale = 0.0;
     std::string quality = "default";
     std::string packing;
@@ -150,11 +150,11 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->capture_default_str();
     cmd->add_option("--end", o->end, "Stop after this displacement (mm) or angle (deg)");
     cmd->add_option("--direction", o->direction, "Torsion direction: left | right")->capture_default_str();
-    cmd->add_option("--speedup", o->speedup, "Simulated / lab speed (default: from --quality)");
+    cmd->add_option("--speedup", o->speedup, "Simulated / lab speed (default: the loading lasts the --quality preset's number of natural periods; a run that is not quasi-static is then rerun at half the speed-up)");
     cmd->add_option("--ramp", o->ramp,
-                    "Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start)")
-        ->check(CLI::Range(0.0, 0.95))
-        ->capture_default_str();
+                    "Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start; "
+                    "default: one natural period of the specimen)")
+        ->check(CLI::Range(0.0, 0.95));
     cmd->add_option("--mass-scale", o->massScale, "Mass scaling factor (>= 1)");
     cmd->add_option("--quality", o->quality, "Resolution preset: coarse | default | fine")->capture_default_str();
     cmd->add_option("--packing", o->packing, "hcp | sc | random (default hcp)");

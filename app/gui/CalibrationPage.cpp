@@ -18,7 +18,7 @@
 #include "app/report/OverlayFigure.h"
 #include "core/Error.h"
 #include "fitting/doe/CentralComposite.h"
-#include "fitting/doe/PlackettBurman.h"
+#include "fitting/doe/TwoLevelFactorial.h"
 #include "sim/DemSimulator.h"
 #include "sim/ModelParameters.h"
 
@@ -52,7 +52,8 @@ QWidget* column(std::initializer_list<QWidget*> widgets) {
 
 CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* parent)
     : QWidget(parent), doc_(doc), jobs_(jobs), status_(new QLabel), run_(new QPushButton(tr("Run calibration"))),
-      preset_(new QComboBox), target_(new QComboBox), xFactor_(new QComboBox), yFactor_(new QComboBox),
+      preset_(new QComboBox), stage_(new QComboBox), target_(new QComboBox), xFactor_(new QComboBox),
+      yFactor_(new QComboBox),
       tabs_(new QTabWidget), pareto_(new QCustomPlot), surface_(new QCustomPlot), overlayBox_(new QWidget),
       overlayLayout_(new QVBoxLayout(overlayBox_)), summary_(new QPlainTextEdit) {
     setObjectName("CalibrationPage");
@@ -61,6 +62,7 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     run_->setObjectName("runCalibration");
     preset_->setObjectName("calibrationPreset");
     preset_->addItems({"coarse", "default", "fine"});  // coarse: minutes on a laptop
+    stage_->setObjectName("calibrationStage");
     target_->setObjectName("calibrationTarget");
     xFactor_->setObjectName("surfaceX");
     yFactor_->setObjectName("surfaceY");
@@ -77,16 +79,17 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     bar->addWidget(new QLabel(tr("Resolution preset:")));
     bar->addWidget(preset_);
     bar->addSpacing(20);
+    bar->addWidget(new QLabel(tr("Stage:")));
+    bar->addWidget(stage_);
     bar->addWidget(new QLabel(tr("Target:")));
     bar->addWidget(target_, 1);
 
     auto* designs = new QTabWidget;
-    designs->addTab(addTable("screening"), tr("Screening (Plackett-Burman)"));
-    designs->addTab(addTable("steepest"), tr("Steepest path"));
+    designs->addTab(addTable("screening"), tr("Screening"));
+    designs->addTab(column({addTable("steepest"), addTable("steepest_path")}), tr("Steepest path"));
     designs->addTab(addTable("ccd"), tr("Central composite"));
-    designs->addTab(addTable("confirmation"), tr("Confirmation"));
-    designs->addTab(addTable("strength"), tr("Strength stage"));
-    designs->addTab(addTable("strength_confirmation"), tr("Strength confirmation"));
+    designs->addTab(addTable("confirmation"), tr("Stage confirmation"));
+    designs->addTab(addTable("final_confirmation"), tr("Confirmation of every target"));
     auto* anova = new QTabWidget;
     anova->addTab(column({addTable("anova_screening"), addTable("coef_screening")}), tr("Screening ANOVA"));
     anova->addTab(addTable("lenth"), tr("Screening effects (Lenth)"));
@@ -111,6 +114,8 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     tabs_->addTab(surfacePage, tr("Response surface"));
     tabs_->addTab(column({addTable("validation"), addTable("targets"), addTable("optimum"), addTable("solutions")}),
                   tr("Optimum && validation"));
+    tabs_->addTab(column({addTable("identifiability"), addTable("curve_shape"), addTable("start")}),
+                  tr("Identifiability, shape && start"));
     tabs_->addTab(overlayScroll, tr("Overlays"));
     tabs_->addTab(summary_, tr("Summary"));
 
@@ -120,6 +125,7 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     layout->addWidget(tabs_, 1);
 
     connect(run_, &QPushButton::clicked, this, [this] { startCalibration(); });
+    connect(stage_, &QComboBox::currentIndexChanged, this, [this] { showStage(); });
     connect(target_, &QComboBox::currentIndexChanged, this, [this] { redrawFigures(); });
     connect(xFactor_, &QComboBox::currentIndexChanged, this, [this] { redrawSurface(); });
     connect(yFactor_, &QComboBox::currentIndexChanged, this, [this] { redrawSurface(); });
@@ -158,31 +164,32 @@ void CalibrationPage::onStudyOpened() {
 }
 
 void CalibrationPage::showPlannedDesigns() {
-    // Before any results: the study's design path (Zhang et al. 2025, Table 3
-    // ranges), the 12-run Plackett-Burman screening of the five bond factors
-    // and the 3-factor CCD with 6 centre points over the ones they found.
-    fitting::PlackettBurmanParams pb;
-    pb.runs = 12;
-    pb.factors = 5;
-    fitting::Design screening = fitting::plackettBurman(pb);
-    screening.setFactors({"X1 normal stiffness", "X2 shear stiffness", "X3 normal strength", "X4 shear strength",
-                          "X5 bonded disk scale"},
-                         {1.0e9, 2.5e9, 1e11, 5e10, 1.0}, {5.0e9, 7.5e9, 2e11, 1e11, 1.5});
-    fillTable(*tables_["screening"], plannedDesignTable(screening, {"N/m³", "N/m³", "Pa", "Pa", "–"}));
+    // Before any results: the path `petiolab calibrate` takes by default. The
+    // stiffness stage screens S_n, S_t and the contact modulus with a 2^3
+    // factorial and fits a 3-factor CCD (6 centre points); the ranges come
+    // from the study's own moduli (x/÷ 1.5 around the start), so they are
+    // shown coded until a run has seen the data.
+    fitting::Design screening = fitting::twoLevelFactorial({3, 0, {}, 0, 0});
+    screening.setFactors({"S_n (coded, log)", "S_t (coded, log)", "G_contact (coded, log)"}, {-1, -1, -1}, {1, 1, 1});
+    fillTable(*tables_["screening"], plannedDesignTable(screening, {"–", "–", "–"}));
     fitting::CentralCompositeParams cc;
     cc.factors = 3;
     cc.centerPoints = 6;
     fitting::Design ccd = fitting::centralComposite(cc);
-    ccd.setFactors({"X1 normal stiffness", "X2 shear stiffness", "X5 bonded disk scale"}, {1.0e9, 2.5e9, 1.0},
-                   {5.0e9, 7.5e9, 1.5});
-    fillTable(*tables_["ccd"], plannedDesignTable(ccd, {"N/m³", "N/m³", "–"}));
+    ccd.setFactors({"S_n (coded, log)", "S_t (coded, log)", "G_contact (coded, log)"}, {-1, -1, -1}, {1, 1, 1});
+    fillTable(*tables_["ccd"], plannedDesignTable(ccd, {"–", "–", "–"}));
     for (const auto& [name, t] : tables_)
         if (name != "screening" && name != "ccd") fillTable(*t, ReportTable{});
     summary_->clear();
+    {
+        const QSignalBlocker b(stage_);
+        stage_->clear();
+    }
     target_->clear();
-    status_->setText(tr("Planned designs of the study's calibration path (factor ranges from Zhang et al. 2025, "
-                        "Table 3). Run the calibration (or `petiolab calibrate STUDY`) to see the designs with their "
-                        "results, the ANOVAs, the Pareto chart, the response surface and the validation."));
+    status_->setText(tr("Planned designs of the stiffness stage (coded: its ranges come from the study's own moduli, "
+                        "x/÷ 1.5 around the start; then a strength stage fits the bond strengths). Run the "
+                        "calibration (or `petiolab calibrate STUDY`) to see every stage's designs with their results, "
+                        "the ANOVAs, the Pareto chart, the response surface, the identifiability and the validation."));
 }
 
 bool CalibrationPage::loadResultsFromStudy() {
@@ -241,35 +248,23 @@ int CalibrationPage::startCalibration() {
 void CalibrationPage::showResults(CalibrationResults r) {
     results_ = std::move(r);
     const CalibrationResults& res = *results_;
-    static const std::map<std::string, std::string> titles{
-        {"screening", "Screening runs"}, {"steepest", "Steepest path runs"}, {"ccd", "CCD runs"},
-        {"confirmation", "Confirmation run"}, {"strength", "Strength stage runs"},
-        {"strength_confirmation", "Strength confirmation run"}};
-    fillTable(*tables_["strength"], ReportTable{});
-    fillTable(*tables_["strength_confirmation"], ReportTable{});
-    for (const auto& s : res.stages)
-        if (tables_.count(s.name) && titles.count(s.name)) fillTable(*tables_[s.name], calibrationStageTable(s, titles.at(s.name)));
+    if (const CalibrationStageTable* c = res.stage("confirmation"))
+        fillTable(*tables_["final_confirmation"], calibrationStageTable(*c, "Every target at the optimum"));
     fillTable(*tables_["validation"], validationTable(res));
     fillTable(*tables_["targets"], confirmationTable(res));
     fillTable(*tables_["optimum"], optimumTable(res));
-    fillTable(*tables_["solutions"], solutionsTable(res));
+    fillTable(*tables_["identifiability"], identifiabilityTable(res));
+    fillTable(*tables_["curve_shape"], curveShapeTable(res));
+    fillTable(*tables_["start"], startTable(res));
     summary_->setPlainText(QString::fromStdString(res.summary));
-
-    const QString keep = target_->currentText();
     {
-        const QSignalBlocker b1(target_), b2(xFactor_), b3(yFactor_);
-        target_->clear();
-        for (const auto& id : res.targetIds()) target_->addItem(QString::fromStdString(id));
-        if (const int i = target_->findText(keep); i >= 0) target_->setCurrentIndex(i);
-        xFactor_->clear();
-        yFactor_->clear();
-        for (const auto& c : res.json.value("ccd_coding", nlohmann::json::array())) {
-            xFactor_->addItem(QString::fromStdString(c.value("name", "")));
-            yFactor_->addItem(QString::fromStdString(c.value("name", "")));
-        }
-        xFactor_->setCurrentIndex(0);
-        yFactor_->setCurrentIndex(yFactor_->count() > 1 ? 1 : 0);
+        const QString keep = stage_->currentText();
+        const QSignalBlocker b(stage_);
+        stage_->clear();
+        for (const auto& n : res.stageNames()) stage_->addItem(QString::fromStdString(n));
+        if (const int i = stage_->findText(keep); i >= 0) stage_->setCurrentIndex(i);
     }
+    showStage();
     // Overlay plots: one per overlay, rebuilt.
     for (QCustomPlot* p : overlays_) p->deleteLater();
     overlays_.clear();
@@ -290,27 +285,61 @@ void CalibrationPage::showResults(CalibrationResults r) {
         overlayLayout_->addWidget(p);
         overlays_.push_back(p);
     }
-    redrawFigures();
     status_->setText(tr("Calibration results from %1.")
                          .arg(res.folder.empty() ? tr("the run just finished") : QString::fromStdString(res.folder.string())));
 }
 
+void CalibrationPage::showStage() {
+    if (!results_) return;
+    const CalibrationResults& res = *results_;
+    const std::string stage = stage_->currentText().toStdString();
+    static const std::map<std::string, std::string> titles{{"screening", "Screening runs"},
+                                                           {"steepest", "Steepest path runs"},
+                                                           {"ccd", "CCD runs"},
+                                                           {"confirmation", "Confirmation run"}};
+    for (const auto& [design, title] : titles) {
+        const CalibrationStageTable* t = res.stage(stage + "_" + design);
+        fillTable(*tables_[design], t ? calibrationStageTable(*t, title + " (" + stage + " stage)") : ReportTable{});
+    }
+    fillTable(*tables_["steepest_path"], steepestPathTable(res, stage));
+    fillTable(*tables_["solutions"], solutionsTable(res, stage));
+    const QString keep = target_->currentText();
+    {
+        const QSignalBlocker b1(target_), b2(xFactor_), b3(yFactor_);
+        target_->clear();
+        for (const auto& id : res.targetIds(stage)) target_->addItem(QString::fromStdString(id));
+        if (const int i = target_->findText(keep); i >= 0) target_->setCurrentIndex(i);
+        xFactor_->clear();
+        yFactor_->clear();
+        for (const auto& c : res.stageJson(stage).value("ccd_coding", nlohmann::json::array())) {
+            xFactor_->addItem(QString::fromStdString(c.value("name", "")));
+            yFactor_->addItem(QString::fromStdString(c.value("name", "")));
+        }
+        xFactor_->setCurrentIndex(0);
+        yFactor_->setCurrentIndex(yFactor_->count() > 1 ? 1 : 0);
+    }
+    redrawFigures();
+}
+
 void CalibrationPage::redrawFigures() {
     if (!results_) return;
+    const std::string stage = stage_->currentText().toStdString();
     const std::string id = target_->currentText().toStdString();
-    fillTable(*tables_["anova_screening"], calibrationAnovaTable(*results_, "screening", id));
-    fillTable(*tables_["coef_screening"], calibrationCoefficientTable(*results_, "screening", id));
-    fillTable(*tables_["lenth"], lenthTable(*results_, id));
-    fillTable(*tables_["anova_ccd"], calibrationAnovaTable(*results_, "ccd", id));
-    fillTable(*tables_["coef_ccd"], calibrationCoefficientTable(*results_, "ccd", id));
-    paretoItems_ = drawParetoChart(*pareto_, results_->lenth(id), results_->significantFactors(), "Screening effects, " + id);
+    fillTable(*tables_["anova_screening"], calibrationAnovaTable(*results_, stage, "screening", id));
+    fillTable(*tables_["coef_screening"], calibrationCoefficientTable(*results_, stage, "screening", id));
+    fillTable(*tables_["lenth"], lenthTable(*results_, stage, id));
+    fillTable(*tables_["anova_ccd"], calibrationAnovaTable(*results_, stage, "ccd", id));
+    fillTable(*tables_["coef_ccd"], calibrationCoefficientTable(*results_, stage, "ccd", id));
+    paretoItems_ = drawParetoChart(*pareto_, results_->lenth(stage, id), results_->significantFactors(stage),
+                                   "Screening effects, " + id + " (" + stage + " stage)");
     redrawSurface();
 }
 
 void CalibrationPage::redrawSurface() {
     if (!results_) return;
+    const std::string stage = stage_->currentText().toStdString();
     const std::string id = target_->currentText().toStdString();
-    surfaceItems_ = drawResponseSurface(*surface_, *results_, id, xFactor_->currentIndex(), yFactor_->currentIndex());
+    surfaceItems_ = drawResponseSurface(*surface_, *results_, stage, id, xFactor_->currentIndex(), yFactor_->currentIndex());
 }
 
 }  // namespace petiolab::app

@@ -59,13 +59,15 @@ public:
 
     QTableWidget* screeningTable() const { return tables_.at("screening"); }
     QTableWidget* ccdTable() const { return tables_.at("ccd"); }
-    // "screening", "steepest", "ccd", "confirmation", "anova_screening",
-    // "coef_screening", "lenth", "anova_ccd", "coef_ccd", "validation",
-    // "targets", "optimum", "solutions"
+    // The chosen stage's "screening", "steepest", "steepest_path", "ccd",
+    // "confirmation", "anova_screening", "coef_screening", "lenth",
+    // "anova_ccd", "coef_ccd", "solutions"; and "final_confirmation",
+    // "validation", "targets", "optimum", "identifiability", "curve_shape", "start"
     QTableWidget* table(const std::string& name) const { return tables_.at(name); }
     QLabel* statusLabel() const { return status_; }
     QPushButton* runButton() const { return run_; }
     QComboBox* presetCombo() const { return preset_; }
+    QComboBox* stageCombo() const { return stage_; }
     QComboBox* targetCombo() const { return target_; }
     QComboBox* surfaceXCombo() const { return xFactor_; }
     QComboBox* surfaceYCombo() const { return yFactor_; }
@@ -80,6 +82,7 @@ public:
 private:
     void showPlannedDesigns();
     void onStudyOpened();
+    void showStage();  // the chosen stage's designs, targets and surface factors
     void redrawFigures();
     void redrawSurface();
     QTableWidget* addTable(const std::string& name);
@@ -96,6 +99,7 @@ private:
     QLabel* status_;
     QPushButton* run_;
     QComboBox* preset_;
+    QComboBox* stage_;
     QComboBox* target_;
     QComboBox* xFactor_;
     QComboBox* yFactor_;

@@ -17,7 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-const char* kStageNames[] = {"screening", "steepest", "ccd", "confirmation"};
+const char* kDesigns[] = {"screening", "steepest", "ccd", "confirmation"};
 
 std::vector<std::string> splitComma(const std::string& line) {
     std::vector<std::string> out;
@@ -82,28 +82,44 @@ const CalibrationStageTable* CalibrationResults::stage(const std::string& name) 
     return nullptr;
 }
 
-std::vector<std::string> CalibrationResults::targetIds() const {
+std::vector<std::string> CalibrationResults::stageNames() const {
+    std::vector<std::string> names;
+    for (const auto& st : json.value("stages", json::array())) names.push_back(st.value("name", ""));
+    return names;
+}
+
+const nlohmann::json& CalibrationResults::stageJson(const std::string& name) const {
+    static const nlohmann::json empty = nlohmann::json::object();
+    if (json.contains("stages"))
+        for (const auto& st : json["stages"])
+            if (st.value("name", "") == name) return st;
+    return empty;
+}
+
+std::vector<std::string> CalibrationResults::targetIds(const std::string& stage) const {
     std::vector<std::string> ids;
-    if (json.contains("targets"))
-        for (const auto& t : json["targets"])
-            // Strength-stage targets have no screening or CCD surface of their own.
-            if (t.value("stage", "calibration") != "strength") ids.push_back(t.value("id", ""));
+    const auto& st = stageJson(stage);
+    if (st.contains("screening") && st["screening"].contains("targets"))
+        for (const auto& [id, fit] : st["screening"]["targets"].items()) ids.push_back(id);
     return ids;
 }
 
-std::vector<std::string> CalibrationResults::significantFactors() const {
-    if (!json.contains("significant_factors")) return {};
-    return json["significant_factors"].get<std::vector<std::string>>();
+std::vector<std::string> CalibrationResults::significantFactors(const std::string& stage) const {
+    const auto& st = stageJson(stage);
+    if (!st.contains("significant_factors")) return {};
+    return st["significant_factors"].get<std::vector<std::string>>();
 }
 
-const nlohmann::json* CalibrationResults::fit(const std::string& stageName, const std::string& targetId) const {
-    if (!json.contains(stageName) || !json[stageName].contains("targets")) return nullptr;
-    const auto& t = json[stageName]["targets"];
+const nlohmann::json* CalibrationResults::fit(const std::string& stage, const std::string& design,
+                                              const std::string& targetId) const {
+    const auto& st = stageJson(stage);
+    if (!st.contains(design) || !st[design].contains("targets")) return nullptr;
+    const auto& t = st[design]["targets"];
     return t.contains(targetId) ? &t[targetId] : nullptr;
 }
 
-const nlohmann::json* CalibrationResults::lenth(const std::string& targetId) const {
-    const nlohmann::json* f = fit("screening", targetId);
+const nlohmann::json* CalibrationResults::lenth(const std::string& stage, const std::string& targetId) const {
+    const nlohmann::json* f = fit(stage, "screening", targetId);
     return f && f->contains("lenth") ? &(*f)["lenth"] : nullptr;
 }
 
@@ -143,18 +159,20 @@ CalibrationResults loadCalibrationResults(const std::filesystem::path& folder) {
     } catch (const json::exception& e) {
         throw Error(jsonFile.string() + ": not valid JSON (" + e.what() + ")");
     }
-    if (!r.json.is_object() || !r.json.contains("screening"))
-        throw Error(jsonFile.string() + ": not a calibration result (no \"screening\")");
-    for (const char* s : kStageNames) {
-        const auto file = folder / (std::string(s) + ".csv");
-        r.stages.push_back(parseStageCsv(s, readFile(file), file.string()));
+    if (!r.json.is_object() || !r.json.contains("stages"))
+        throw Error(jsonFile.string() + ": not a calibration result (no \"stages\"; a calibration from before "
+                                        "PetioLab's staged calibration: run `petiolab calibrate` again)");
+    for (const auto& name : r.stageNames())
+        for (const char* d : kDesigns) {
+            const std::string table = name + "_" + d;
+            const auto file = folder / (table + ".csv");
+            r.stages.push_back(parseStageCsv(table, readFile(file), file.string()));
+        }
+    {
+        const auto file = folder / "confirmation.csv";
+        r.stages.push_back(parseStageCsv("confirmation", readFile(file), file.string()));
     }
     std::error_code ec;
-    // Written only when the strength stage ran (no bond broke at the stiffness optimum).
-    for (const char* s : {"strength", "strength_confirmation"}) {
-        const auto file = folder / (std::string(s) + ".csv");
-        if (std::filesystem::exists(file, ec)) r.stages.push_back(parseStageCsv(s, readFile(file), file.string()));
-    }
     const auto summary = folder / "summary.txt";
     if (std::filesystem::exists(summary, ec)) r.summary = readFile(summary);
     return r;
@@ -172,20 +190,40 @@ CalibrationResults calibrationResultsOf(const CalibrationWorkflowResult& w, cons
     // Through the texts the files hold: the JSON round trip drops nothing the
     // tables show, and the CSV text is exactly what the stage CSVs contain.
     r.json = json::parse(w.toJson().dump());
-    const fitting::CalibrationStage* stages[] = {&w.calibration.screening, &w.calibration.steepest, &w.calibration.ccd,
-                                                 &w.calibration.confirmation};
-    for (int i = 0; i < 4; ++i) r.stages.push_back(parseStageCsv(kStageNames[i], stages[i]->toCsv(), kStageNames[i]));
+    const auto& cal = w.main.result;
+    for (std::size_t i = 0; i < cal.stages.size(); ++i) {
+        const fitting::CalibrationStage* designs[] = {&cal.stages[i].screening, &cal.stages[i].steepest,
+                                                      &cal.stages[i].ccd, &cal.stages[i].confirmation};
+        for (int d = 0; d < 4; ++d) {
+            const std::string table = cal.stageNames[i] + "_" + kDesigns[d];
+            r.stages.push_back(parseStageCsv(table, designs[d]->toCsv(), table));
+        }
+    }
+    r.stages.push_back(parseStageCsv("confirmation", cal.confirmation.toCsv(), "confirmation"));
     r.summary = summaryText;
-    std::set<std::string> seen;
-    std::size_t k = 0;
-    for (const auto& t : w.heldOut) {
-        if (!seen.insert(t.test).second) continue;
-        if (k >= w.validation.simulated.size()) break;
+    // Held-out predictions: each fold's first run of each held-out test.
+    for (const auto& f : w.folds) {
+        std::set<std::string> seen;
+        std::size_t k = 0;
+        for (const auto& row : f.prediction.rows) {
+            if (!seen.insert(row.test).second) continue;
+            if (k >= f.prediction.simulated.size()) break;
+            CalibrationOverlay o;
+            o.test = row.test;
+            o.role = "validation";
+            for (const auto& t : w.heldOut)
+                if (t.test == row.test && t.measuredCurve && o.measured.x.empty()) o.measured = *t.measuredCurve;
+            o.simulated = f.prediction.simulated[k++].curve;
+            r.overlays.push_back(std::move(o));
+        }
+    }
+    for (std::size_t i = 0; i < cal.confirmationRuns.size() && i < cal.confirmationTests.size(); ++i) {
         CalibrationOverlay o;
-        o.test = t.test;
-        o.role = "validation";
-        if (t.measuredCurve) o.measured = *t.measuredCurve;
-        o.simulated = w.validation.simulated[k++].curve;
+        o.test = cal.confirmationTests[i];
+        o.role = "calibration target";
+        for (const auto& t : w.main.targets)
+            if (t.test == o.test && t.measuredCurve && o.measured.x.empty()) o.measured = *t.measuredCurve;
+        o.simulated = cal.confirmationRuns[i].curve;
         r.overlays.push_back(std::move(o));
     }
     return r;
@@ -195,28 +233,33 @@ void attachOverlaysFromCache(CalibrationResults& r, const Study& study) {
     r.overlays.clear();
     if (r.folder.empty() || !r.json.contains("optimum")) return;
     std::set<std::string> heldOutTests, calibratedTests;
-    if (r.json.contains("validation"))
-        for (const auto& v : r.json["validation"]) heldOutTests.insert(v.value("test", ""));
-    for (const auto& id : r.targetIds()) calibratedTests.insert(id.substr(0, id.find('.')));
-    // Newer calibrations write the curves they compared into calibration/curves/.
+    for (const auto& v : r.json.value("validation", json::array())) heldOutTests.insert(v.value("test", ""));
+    for (const auto& t : r.json.value("targets", json::array())) {
+        const std::string id = t.value("id", "");
+        calibratedTests.insert(id.substr(0, id.find('.')));
+    }
+    // The calibration writes the curves it compared into calibration/curves/:
+    // <test>_predicted.csv (a held-out test, from its fold) and
+    // <test>_simulated.csv (a calibration target, at the optimum).
     std::set<int> fromFiles;
     std::error_code fec;
     for (const auto* tests : {&heldOutTests, &calibratedTests})
         for (const auto& test : *tests) {
-            const auto sim = r.folder / "curves" / (test + "_simulated.csv");
+            const bool held = tests == &heldOutTests;
+            const auto sim = r.folder / "curves" / (test + (held ? "_predicted.csv" : "_simulated.csv"));
             if (!std::filesystem::exists(sim, fec)) continue;
             try {
                 CalibrationOverlay o;
                 o.test = test;
-                o.role = tests == &heldOutTests ? "validation" : "calibration target";
+                o.role = held ? "validation" : "calibration target";
                 o.simulated = readCurveCsv(sim, kindOfLabel(test));
                 const auto meas = r.folder / "curves" / (test + "_measured.csv");
                 if (std::filesystem::exists(meas, fec)) o.measured = readCurveCsv(meas, kindOfLabel(test));
                 else if (const Curve* m = firstCurveOf(study, kindOfLabel(test))) o.measured = *m;
-                fromFiles.insert(static_cast<int>(kindOfLabel(test)));
+                if (!held) fromFiles.insert(static_cast<int>(kindOfLabel(test)));
                 r.overlays.push_back(std::move(o));
             } catch (const Error&) {
-                continue;  // fall back to the run cache below
+                continue;  // a calibration target falls back to the run cache below
             }
         }
     const auto optimum = r.json["optimum"].value("values", json::object()).get<std::map<std::string, double>>();
@@ -228,13 +271,12 @@ void attachOverlaysFromCache(CalibrationResults& r, const Study& study) {
         });
     };
     if (!std::filesystem::is_directory(cache, ec)) return sortOverlays();
-    // Sorted file names: the same entry is picked every time.
+    // A calibration target without its curve file: the run at the optimum in
+    // the cache. Sorted file names: the same entry is picked every time.
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(cache, ec))
         if (e.path().extension() == ".json") files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    const std::set<std::string>& heldOut = heldOutTests;
-    const std::set<std::string>& calibrated = calibratedTests;
     std::set<int> done = fromFiles;
     for (const auto& f : files) {
         try {
@@ -246,11 +288,11 @@ void attachOverlaysFromCache(CalibrationResults& r, const Study& study) {
             std::string test;
             for (const auto& name : {"tension", "torsion", "bending"})
                 if (static_cast<int>(kindOfLabel(name)) == kind) test = name;
-            if (!heldOut.count(test) && !calibrated.count(test)) continue;
+            if (!calibratedTests.count(test)) continue;
             const json& c = entry.at("result").at("curve");
             CalibrationOverlay o;
             o.test = test;
-            o.role = heldOut.count(test) ? "validation" : "calibration target";
+            o.role = "calibration target";
             o.simulated.xAxis = axisFromJson(c.at("x_axis"));
             o.simulated.yAxis = axisFromJson(c.at("y_axis"));
             o.simulated.x = c.at("x").get<std::vector<double>>();

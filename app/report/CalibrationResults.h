@@ -19,8 +19,8 @@ namespace petiolab::app {
 
 struct CalibrationWorkflowResult;
 
-// One stage CSV (screening, steepest, ccd, confirmation): header and cells as
-// written, plus the numbers parsed from them.
+// One stage CSV (a design with its results): header and cells as written,
+// plus the numbers parsed from them.
 struct CalibrationStageTable {
     std::string name;
     std::vector<std::string> columns;
@@ -42,16 +42,21 @@ struct CalibrationResults {
     std::filesystem::path folder;   // empty for a result that was never written
     nlohmann::json json;            // calibration.json
     std::string summary;            // summary.txt
-    std::vector<CalibrationStageTable> stages;  // in path order
+    // "<stage>_screening", "<stage>_steepest", "<stage>_ccd",
+    // "<stage>_confirmation" per calibration stage (stiffness, strength), then
+    // "confirmation" (every target at the optimum).
+    std::vector<CalibrationStageTable> stages;
     std::vector<CalibrationOverlay> overlays;
 
     const CalibrationStageTable* stage(const std::string& name) const;
-    std::vector<std::string> targetIds() const;         // e.g. "bending.peak_force_N"
-    std::vector<std::string> significantFactors() const;
-    // The Lenth analysis of the screening for one target (null when none).
-    const nlohmann::json* lenth(const std::string& targetId) const;
-    // The screening's or the CCD's fit ("screening" or "ccd") of a target.
-    const nlohmann::json* fit(const std::string& stage, const std::string& targetId) const;
+    std::vector<std::string> stageNames() const;         // the calibration stages that ran, in order
+    const nlohmann::json& stageJson(const std::string& stage) const;  // empty object when absent
+    std::vector<std::string> targetIds(const std::string& stage) const;  // e.g. "bending.peak_force_N"
+    std::vector<std::string> significantFactors(const std::string& stage) const;
+    // The Lenth analysis of a stage's screening for one target (null when none).
+    const nlohmann::json* lenth(const std::string& stage, const std::string& targetId) const;
+    // A stage's screening or CCD fit (`design` "screening" or "ccd") of a target.
+    const nlohmann::json* fit(const std::string& stage, const std::string& design, const std::string& targetId) const;
 };
 
 // Parses one stage CSV (as CalibrationStage::toCsv writes it).

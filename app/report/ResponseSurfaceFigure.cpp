@@ -68,29 +68,32 @@ void isoLine(QCustomPlot& plot, QCPColorMapData& d, double level, const QPen& pe
 
 }  // namespace
 
-ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationResults& r, const std::string& targetId,
-                                         int xFactor, int yFactor, int gridSize) {
+ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationResults& r, const std::string& stage,
+                                         const std::string& targetId, int xFactor, int yFactor, int gridSize) {
     ResponseSurfaceItems items;
     items.xFactor = xFactor;
     items.yFactor = yFactor;
     QCPAxisRect* rect = resetFigureLayout(plot, "Response surface of " + targetId + " (CCD quadratic)");
     try {
-        const json* fit = r.fit("ccd", targetId);
-        if (!fit) throw Error("the results hold no CCD fit of " + targetId);
+        const json* fit = r.fit(stage, "ccd", targetId);
+        if (!fit) throw Error("the results hold no " + stage + " CCD fit of " + targetId);
+        const json& st = r.stageJson(stage);
+        // Log-scale factors are coded on log10 of their value: the axes say so.
         std::vector<fitting::FactorCoding> coding;
-        for (const auto& c : r.json.value("ccd_coding", json::array()))
+        std::vector<bool> logScale;
+        for (const auto& c : st.value("ccd_coding", json::array()))
             coding.push_back({c.value("name", ""), c.value("low", -1.0), c.value("high", 1.0)});
+        for (const auto& c : st.value("ccd_factors", json::array())) logScale.push_back(c.value("log_scale", false));
         const int k = static_cast<int>(coding.size());
         if (k < 2) throw Error("the CCD varied fewer than two factors");
         if (xFactor < 0 || yFactor < 0 || xFactor >= k || yFactor >= k || xFactor == yFactor)
             throw Error("choose two different CCD factors");
         const QuadraticSurface surface(*fit, coding);
-        const double alpha = r.json["ccd"].contains("design") ? r.json["ccd"]["design"].value("alpha", 1.0) : 1.0;
+        const double alpha = st.contains("ccd") && st["ccd"].contains("design") ? st["ccd"]["design"].value("alpha", 1.0) : 1.0;
 
         // The other factors at the optimum (coded); the centre when no solution.
         Eigen::VectorXd at = Eigen::VectorXd::Zero(k);
-        const json solutions = r.json.contains("solutions") ? r.json["solutions"].value("solutions", json::array())
-                                                            : json::array();
+        const json solutions = st.contains("solutions") ? st["solutions"].value("solutions", json::array()) : json::array();
         if (!solutions.empty()) {
             const auto coded = solutions[0]["coded"].get<std::vector<double>>();
             for (int i = 0; i < k && i < static_cast<int>(coded.size()); ++i) at(i) = coded[static_cast<std::size_t>(i)];
@@ -143,7 +146,7 @@ ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationRes
         }
 
         // CCD design points, from the stage table (coded columns -> actual).
-        if (const CalibrationStageTable* s = r.stage("ccd")) {
+        if (const CalibrationStageTable* s = r.stage(stage + "_ccd")) {
             const int ix = s->column(cx.name + "_coded"), iy = s->column(cy.name + "_coded");
             if (ix >= 0 && iy >= 0) {
                 auto* pts = new QCPGraph(plot.xAxis, plot.yAxis);
@@ -168,8 +171,12 @@ ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationRes
         opt->setName("optimum");
         items.optimum = opt;
 
-        plot.xAxis->setLabel(shortName(cx.name));
-        plot.yAxis->setLabel(shortName(cy.name));
+        auto axisName = [&](int i, const std::string& name) {
+            const bool lg = i < static_cast<int>(logScale.size()) && logScale[static_cast<std::size_t>(i)];
+            return lg ? "log10 " + shortName(name).toStdString() : shortName(name).toStdString();
+        };
+        plot.xAxis->setLabel(QString::fromStdString(axisName(xFactor, cx.name)));
+        plot.yAxis->setLabel(QString::fromStdString(axisName(yFactor, cy.name)));
         plot.xAxis->setRange(map->data()->keyRange());
         plot.yAxis->setRange(map->data()->valueRange());
         plot.legend->setVisible(true);

@@ -25,9 +25,10 @@ struct ResponseSurfaceItems {
     std::string error;                   // non-empty when nothing could be drawn
 };
 
-// Factor indices default to the first two CCD factors. Never throws: a
+// Of one calibration stage's CCD ("stiffness", "strength"). Factor indices
+// default to the first two CCD factors. Never throws: a
 // result without a usable CCD draws a message and says why in error.
-ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationResults& results,
+ResponseSurfaceItems drawResponseSurface(QCustomPlot& plot, const CalibrationResults& results, const std::string& stage,
                                          const std::string& targetId, int xFactor = 0, int yFactor = 1,
                                          int gridSize = 121);
 

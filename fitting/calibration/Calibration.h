@@ -1,14 +1,21 @@
 #pragma once
-// The calibration path of DESIGN.md section 1, driven through core's Simulator
-// interface (fitting/ never sees sim/): Plackett-Burman screening with ANOVA p
-// and Lenth's margin of error -> steepest path on the relative error for the
-// significant factors (others at mid values) -> rotatable CCD with centre
-// points around the best step -> quadratic response surface + ANOVA per
-// target (pure error from centre points and seed replicates) -> optimum toward
-// the measured target(s), all distinct solutions ranked -> confirmation run.
-// Several targets (features of several tests) are calibrated jointly: the
-// combined error weights their relative errors, the optimum maximises the
-// Derringer-Suich desirability of hitting every target.
+// One stage of the calibration path of DESIGN.md section 1, driven through
+// core's Simulator interface (fitting/ never sees sim/): a two-level screening
+// (Plackett-Burman when there are more factors than the CCD takes, else the
+// full factorial) with ANOVA p and Lenth's margin of error -> steepest path on
+// the combined relative error, past the screening range until the error stops
+// falling -> rotatable CCD with centre points around the best step ->
+// quadratic response surface + ANOVA per target (pure error from centre points
+// and seed replicates) -> optimum toward the measured target(s), all distinct
+// solutions ranked -> confirmation run. Several targets (features of several
+// tests) are calibrated jointly: the combined error weights their relative
+// errors, the optimum maximises the Derringer-Suich desirability of hitting
+// every target.
+//
+// A run that gives no value for a target (e.g. not quasi-static: no features)
+// is left out of the stage's models and listed in its analysis; a target no
+// run of a stage gives is an error naming what the runs report and why.
+// StagedCalibration.h puts two such stages (stiffness, then strength) in a row.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,33 +38,24 @@ struct CalibrationParams {
     std::string preset = "coarse";
     int replicates = 1;                       // seeds per design point (pure error)
     std::uint64_t seed = 1;
-    int screeningRuns = 12;                   // Plackett-Burman size
+    int stageSeed = 0;                        // keeps the seeds of two stages of one calibration apart
+    int screeningRuns = 12;                   // Plackett-Burman size, when it is used
     double alpha = 0.05;                      // ANOVA p and Lenth ME level
     int maxRsmFactors = 3;                    // the study's CCD had 3
     double steepestStep = 0.5;                // coded length of the largest component per step
-    int steepestSteps = 6;
+    // The path goes on, batch by batch, while the error keeps falling (past the
+    // screening range: that is what the steepest path is for), up to this many steps.
+    int steepestMaxSteps = 12;
+    int steepestBatch = 2;                    // steps simulated together (the pool runs them in parallel)
+    // Sequential steepest descent: another screening around the path's best
+    // point and another path, while the path moved and its best combined
+    // error is above steepestDoneBelowPercent, up to steepestRounds paths.
+    int steepestRounds = 3;
+    double steepestDoneBelowPercent = 5.0;
     double ccdHalfRange = 0.5;                // CCD factorial half-range, in screening coded units
     int ccdCenterPoints = 6;                  // the study's 6
-    // Strengths (DESIGN.md: the study's never break a bond). When the
-    // confirmation breaks no bond and strengthTargets are given (features of
-    // the target tests that only breakage sets, e.g. bending's
-    // displacement_at_peak_mm), a second rotatable CCD varies the normal
-    // stiffness around its optimum (+- strengthStiffnessHalfRange of it) and
-    // the two strengths, over [strengthLowFraction,
-    // strengthHighFraction] x the largest bond stress of the confirmation
-    // run, toward targets + strengthTargets jointly, each test run
-    // strengthExtentFactor further.
-    bool fitStrengths = true;
-    std::vector<CalibrationTarget> strengthTargets;
-    double strengthLowFraction = 0.05;
-    double strengthHighFraction = 1.5;
-    // Breakage only lowers the force at a given displacement, so the normal
-    // stiffness may only need to rise: its axial span is [low, high] x optimum.
-    double strengthStiffnessLow = 0.9;
-    double strengthStiffnessHigh = 2.0;
-    // The strength stage runs each test this much further than the stiffness
-    // stage did (which ends at the measured peak), so a peak can show.
-    double strengthExtentFactor = 1.5;
+    int ccdRounds = 3;                        // CCDs re-centred on an optimum that lies on the design's sphere
+    std::string label;                        // stage name in messages ("stiffness", "strength")
 };
 
 struct CalibrationResult {
@@ -66,17 +64,14 @@ struct CalibrationResult {
     CalibrationStage ccd;
     CalibrationStage confirmation;
     std::vector<std::string> significant;     // factors carried into the CCD
-    std::vector<FactorCoding> ccdCoding;      // SI coding of the CCD factors
-    OptimiserResult solutions;                // ranked, in CCD coded/actual units
+    // The CCD's coding, in the units the design was built in: log10 of the
+    // value for log-scale factors (ccdFactors says which), SI otherwise.
+    std::vector<FactorCoding> ccdCoding;
+    std::vector<CalibrationFactor> ccdFactors;  // the same ranges in SI
+    OptimiserResult solutions;                // ranked, in CCD coded/coding units
     ParameterSet optimum;                     // base + calibrated factors
-    // The strength stage (empty unless it ran) and its confirmation.
-    bool strengthsFitted = false;
-    CalibrationStage strength;
-    std::vector<FactorCoding> strengthCoding;
-    OptimiserResult strengthSolutions;
-    CalibrationStage strengthConfirmation;
-    std::map<std::string, double> confirmed;  // target id -> mean simulated value (last confirmation)
-    // First replicate of each target test at the final optimum (overlays).
+    std::map<std::string, double> confirmed;  // target id -> mean simulated value (confirmation)
+    // First replicate of each target test at the optimum (overlays).
     std::vector<SimulationResult> confirmationRuns;
     std::vector<std::string> confirmationTests;  // their test labels
     std::map<std::string, double> confirmedErrorPercent;
@@ -85,15 +80,29 @@ struct CalibrationResult {
     nlohmann::json toJson() const;
 };
 
-// Combined relative error sqrt(sum w R_f^2 / sum w) in percent; with one
-// target it is that target's R_f.
+// Combined relative error sqrt(sum w R_f^2 / sum w) in percent over the
+// targets `simulated` gives a finite value for; with one target it is that
+// target's R_f.
 double combinedErrorPercent(const std::vector<CalibrationTarget>& targets,
                             const std::map<std::string, double>& simulated);
 
 // A reproducible seed per (base, stage, point, replicate) (splitmix64).
 std::uint64_t runSeed(std::uint64_t base, int stage, int point, int replicate);
 
+// The coding a factor's designs are built in (log10 of the range for a
+// log-scale factor) and the parameter value of a coding-unit value.
+FactorCoding codingOf(const CalibrationFactor& factor);
+double parameterValue(const CalibrationFactor& factor, double codingValue);
+
 CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feedback& feedback);
+
+// Runs every target's test at each of `points` (factor values over `base`),
+// one replicate, all with one seed (so differences between the points are the
+// parameters', not the packing's: finite differences); values NaN where a run
+// gives none.
+CalibrationStage evaluateAtOneSeed(RunPool& pool, const ParameterSet& base, const std::vector<CalibrationTarget>& targets,
+                                   const std::string& preset, std::uint64_t seed, int stageId,
+                                   const std::vector<std::map<std::string, double>>& points, Feedback& feedback);
 
 // Runs every target's test at `parameters` with the replicates' seeds and
 // returns the stage (one StageRun per replicate), for confirmation and

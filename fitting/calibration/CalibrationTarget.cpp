@@ -17,6 +17,10 @@ std::vector<CalibrationFactor> studyBondFactors() {
     };
 }
 
+bool isElasticFeature(const std::string& feature) {
+    return feature.rfind("slope_", 0) == 0 || feature.rfind("stiffness_", 0) == 0 || feature == "G_MPa";
+}
+
 std::vector<CalibrationFactor> parseFactorList(const std::string& text) {
     std::vector<CalibrationFactor> out;
     std::stringstream ss(text);

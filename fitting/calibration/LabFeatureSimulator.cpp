@@ -39,7 +39,7 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
             for (const auto& [name, value] : labFeatureValues(t)) f[name] = value;
             const double r = request.specimen.radius_m;
             if (r > 0.0 && request.specimen.sectionPolygon_m.empty()) {
-                const auto g = result.diagnostics.find("gauge_length_mm");
+                const auto g = result.diagnostics.find(SimulationKey::GaugeLength_mm);
                 const double L = g != result.diagnostics.end() && g->second > 0 ? g->second * 1e-3
                                                                                   : request.specimen.length_m;
                 const double J = std::numbers::pi * std::pow(r, 4) / 2.0;
@@ -58,6 +58,7 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
 
 SimulationResult LabFeatureSimulator::run(const SimulationRequest& request, Feedback& feedback) {
     SimulationResult r = inner_->run(request, feedback);
+    if (!r.quasiStatic) return r;  // inertia's curve: no features to read (Simulator.h)
     std::string why;
     if (!addLabFeatures(r, request, &why) && !r.curve.x.empty()) {
         r.warnings.push_back("the lab's curve analysis could not read the simulated curve (" + why +

@@ -23,6 +23,8 @@ public:
     explicit LabFeatureSimulator(std::unique_ptr<Simulator> owned) : owned_(std::move(owned)), inner_(owned_.get()) {}
     SimulationResult run(const SimulationRequest& request, Feedback& feedback) override;
     std::string version() const override { return inner_->version() + " + lab curve analysis 1"; }
+    bool dependsOnSeed(const SimulationRequest& q) const override { return inner_->dependsOnSeed(q); }
+    std::vector<ParameterSpec> parameterSpecs() const override { return inner_->parameterSpecs(); }
 
 private:
     std::unique_ptr<Simulator> owned_;

@@ -40,6 +40,7 @@ json resultJson(const SimulationResult& r) {
     j["features"] = r.features;
     j["diagnostics"] = r.diagnostics;
     j["warnings"] = r.warnings;
+    j["quasi_static"] = r.quasiStatic;
     return j;
 }
 
@@ -53,6 +54,7 @@ SimulationResult resultFrom(const json& j) {
     r.features = j.at("features").get<std::map<std::string, double>>();
     r.diagnostics = j.at("diagnostics").get<std::map<std::string, double>>();
     r.warnings = j.at("warnings").get<std::vector<std::string>>();
+    r.quasiStatic = j.value("quasi_static", true);
     return r;
 }
 

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -63,8 +64,20 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
     const std::string version = simulator_.version();
     std::vector<std::string> keys(n);
     std::vector<int> todo;
+    std::vector<std::pair<int, int>> copies;  // (i, the earlier request it is identical to)
+    std::map<std::string, int> firstWithKey;
     for (int i = 0; i < n; ++i) {
-        keys[i] = runKeyText(requests[i], version);
+        if (simulator_.dependsOnSeed(requests[i])) {
+            keys[i] = runKeyText(requests[i], version);
+        } else {
+            SimulationRequest q = requests[i];
+            q.seed = 0;  // every seed gives this run
+            keys[i] = runKeyText(q, version);
+        }
+        if (const auto [it, inserted] = firstWithKey.emplace(keys[i], i); !inserted) {
+            copies.emplace_back(i, it->second);
+            continue;
+        }
         if (cache_) {
             std::string problem;
             if (auto hit = cache_->load(keys[i], &problem)) {
@@ -80,7 +93,12 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
         todo.push_back(i);
     }
     const int cachedHere = n - static_cast<int>(todo.size());
+    stats_.identical += static_cast<int>(copies.size());
+    auto fillCopies = [&] {
+        for (const auto& [i, from] : copies) results[i] = results[from];
+    };
     if (todo.empty()) {
+        fillCopies();
         feedback.setProgress(1.0);
         return results;
     }
@@ -165,6 +183,7 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
 
     if (feedback.isCancelled()) throw CancelledError();
     if (firstError) std::rethrow_exception(firstError);
+    fillCopies();
     feedback.setProgress(1.0);
     return results;
 }

@@ -32,6 +32,7 @@ struct RunPoolStats {
     int simulated = 0;   // actually run
     int cached = 0;      // served from the cache
     int corrupted = 0;   // cache entries found broken and rerun
+    int identical = 0;   // served by an identical run of the same batch (a seed the simulator ignores)
 };
 
 class RunPool {

@@ -76,37 +76,4 @@ nlohmann::json ValidationResult::toJson() const {
     return j;
 }
 
-std::vector<CrossValidationFold> crossValidate(RunPool& pool, const CalibrationParams& params, Feedback& feedback) {
-    std::vector<std::string> tests;
-    for (const auto& t : params.targets)
-        if (std::find(tests.begin(), tests.end(), t.test) == tests.end()) tests.push_back(t.test);
-    if (tests.size() < 2) throw Error("cross-validation needs targets of at least two tests");
-    std::vector<CrossValidationFold> folds;
-    for (std::size_t f = 0; f < tests.size(); ++f) {
-        SubFeedback fb(feedback, double(f) / tests.size(), double(f + 1) / tests.size());
-        CalibrationParams p = params;
-        p.targets.clear();
-        std::vector<CalibrationTarget> held;
-        for (const auto& t : params.targets) (t.test == tests[f] ? held : p.targets).push_back(t);
-        CrossValidationFold fold;
-        fold.heldOutTest = tests[f];
-        for (const auto& t : tests)
-            if (t != tests[f]) fold.calibratedOn.push_back(t);
-        feedback.message("cross-validation: calibrate without " + tests[f]);
-        const CalibrationResult r = calibrate(pool, p, fb);
-        fold.optimum = r.optimum;
-        fold.prediction = validate(pool, r.optimum, held, params.preset, params.replicates, params.seed, fb);
-        folds.push_back(std::move(fold));
-    }
-    return folds;
-}
-
-nlohmann::json toJson(const std::vector<CrossValidationFold>& folds) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& f : folds)
-        j.push_back({{"held_out", f.heldOutTest}, {"calibrated_on", f.calibratedOn},
-                     {"optimum", f.optimum.values}, {"prediction", f.prediction.toJson()}});
-    return j;
-}
-
 }  // namespace petiolab::fitting

@@ -2,9 +2,9 @@
 // Validation of a calibrated parameter set on tests held out of the
 // calibration (DESIGN.md section 1): per feature the measured and simulated
 // values and R_f; per test R_k between the measured and the simulated curve
-// (500 points before the maximum). And cross-validation: calibrate on all
-// tests but one, predict the one left out, for each choice, because a model
-// calibrated on one test alone can hide a gap.
+// (500 points before the maximum). Leave-one-kind-out validation, which
+// calibrates from each fold's own data, lives in the calibration workflow
+// (app/workflow/calibration).
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,17 +33,5 @@ struct ValidationResult {
 
 ValidationResult validate(RunPool& pool, const ParameterSet& parameters, const std::vector<CalibrationTarget>& heldOut,
                           const std::string& preset, int replicates, std::uint64_t seed, Feedback& feedback);
-
-struct CrossValidationFold {
-    std::string heldOutTest;
-    std::vector<std::string> calibratedOn;
-    ParameterSet optimum;
-    ValidationResult prediction;
-};
-
-// One fold per distinct test label in params.targets (needs at least two).
-std::vector<CrossValidationFold> crossValidate(RunPool& pool, const CalibrationParams& params, Feedback& feedback);
-
-nlohmann::json toJson(const std::vector<CrossValidationFold>& folds);
 
 }  // namespace petiolab::fitting

@@ -68,7 +68,6 @@ TEST(CalibrationDem, CoarseBendingCalibrationRecoversTheGeneratingStiffness) {
     p.base = base;
     p.preset = "coarse";
     p.ccdCenterPoints = 3;
-    p.fitStrengths = false;
     RunPool pool(simulator, {2, 2, std::nullopt}, [] {
         return std::make_unique<LabFeatureSimulator>(std::make_unique<sim::DemSimulator>(fastSettings()));
     });

@@ -130,13 +130,6 @@ TEST(CalibEngine, HeldOutValidationShowsTheGapOfASingleTestFit) {
     ASSERT_TRUE(v.rows[0].rk.has_value());
     EXPECT_NEAR(*v.rows[0].rk, 1.0, 1e-9);
 
-    CalibrationParams p = singleTarget();
-    p.targets.push_back(calibtest::target("tension", 5.5));
-    const auto folds = crossValidate(pool, p, fb);
-    ASSERT_EQ(folds.size(), 2u);
-    EXPECT_EQ(folds[0].heldOutTest, "bending");
-    EXPECT_EQ(folds[1].heldOutTest, "tension");
-    EXPECT_NEAR(folds[1].prediction.rows[0].relativeErrorPercent, 100.0 * 0.4 / 5.5, 0.3);
 }
 
 TEST(CalibEngine, CombinedErrorAndBadInput) {

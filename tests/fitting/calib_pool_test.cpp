@@ -138,6 +138,7 @@ TEST(CalibPool, CancelStopsAtOnceAndQueuedRunsNeverStart) {
     NullFeedback fb;
     RunPool pool(sim, {2, 2, std::nullopt});
     std::vector<SimulationRequest> qs(10);
+    for (std::size_t i = 0; i < qs.size(); ++i) qs[i].seed = i + 1;  // identical requests would be one run
     std::thread canceller([&] {
         while (sim.started.load() < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         fb.cancel();
@@ -155,7 +156,10 @@ TEST(CalibPool, SharesCoresAndReportsMonotoneProgress) {
     EXPECT_EQ(pool.jobsFor(1), 1);
     RecordingFeedback fb;
     std::vector<SimulationRequest> qs(6);
-    for (auto& q : qs) q.parameters = calibtest::baseParameters();
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+        qs[i].parameters = calibtest::baseParameters();
+        qs[i].seed = i + 1;
+    }
     pool.run(qs, fb);
     EXPECT_EQ(sim.lastThreads.load(), 2);  // 4 cores / 2 jobs
     ASSERT_FALSE(fb.values.empty());
@@ -164,4 +168,49 @@ TEST(CalibPool, SharesCoresAndReportsMonotoneProgress) {
     RunPool one(sim, {1, 1, std::nullopt});
     one.run(qs, fb);
     EXPECT_EQ(sim.lastThreads.load(), 1);
+}
+
+namespace {
+
+// Counts its runs; says whether the seed matters as told.
+class SeedCountingSimulator : public Simulator {
+public:
+    explicit SeedCountingSimulator(bool usesSeed) : usesSeed_(usesSeed) {}
+    SimulationResult run(const SimulationRequest& q, Feedback&) override {
+        ++calls;
+        SimulationResult r;
+        r.features["seed_seen"] = static_cast<double>(q.seed);
+        return r;
+    }
+    std::string version() const override { return "seed counter 1"; }
+    bool dependsOnSeed(const SimulationRequest&) const override { return usesSeed_; }
+    std::atomic<int> calls{0};
+
+private:
+    bool usesSeed_;
+};
+
+}  // namespace
+
+TEST(CalibPool, IdenticalRunsAndSeedsTheSimulatorIgnoresAreSimulatedOnce) {
+    NullFeedback fb;
+    std::vector<SimulationRequest> qs(6);
+    for (std::size_t i = 0; i < qs.size(); ++i) qs[i].seed = 1 + i % 3;  // three seeds, each twice
+    {
+        SeedCountingSimulator sim(true);
+        RunPool pool(sim, {2, 2, std::nullopt});
+        const auto r = pool.run(qs, fb);
+        EXPECT_EQ(sim.calls.load(), 3);  // each (request, seed) once
+        EXPECT_EQ(pool.stats().identical, 3);
+        for (std::size_t i = 0; i < qs.size(); ++i)
+            EXPECT_EQ(r[i].features.at("seed_seen"), static_cast<double>(qs[i].seed));
+    }
+    {
+        SeedCountingSimulator sim(false);  // e.g. a lattice packing
+        RunPool pool(sim, {2, 2, std::nullopt});
+        const auto r = pool.run(qs, fb);
+        EXPECT_EQ(sim.calls.load(), 1);
+        EXPECT_EQ(pool.stats().identical, 5);
+        for (const auto& x : r) EXPECT_EQ(x.features.at("seed_seen"), r.front().features.at("seed_seen"));
+    }
 }

@@ -1,74 +1,138 @@
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <iomanip>
-#include <numbers>
-#include <sstream>
+#include <set>
 
-#include "app/workflow/StudyAnalysis.h"
-#include "core/AtomicFile.h"
-#include "core/CurveCsv.h"
 #include "core/Error.h"
 #include "fitting/calibration/LabFeatureSimulator.h"
+#include "sim/DemModel.h"
 
 namespace petiolab::app {
 
 namespace {
 
-using nlohmann::json;
+using fitting::CalibrationFactor;
 using fitting::CalibrationTarget;
 
-// The measured side of a target, under the names the simulated side gets
-// (fitting::labFeatureValues for both); G_MPa is the study analysis's, with
-// the K it chose for the specimen.
-std::optional<double> featureOf(const TestAnalysis& t, const std::string& feature) {
-    if (feature == "G_MPa") return t.G_Pa ? std::optional<double>(*t.G_Pa * 1e-6) : std::nullopt;
-    const std::map<std::string, double> values = t.force     ? fitting::labFeatureValues(*t.force)
-                                                 : t.torsion ? fitting::labFeatureValues(*t.torsion)
-                                                             : std::map<std::string, double>{};
-    const auto it = values.find(feature);
-    return it == values.end() ? std::nullopt : std::optional<double>(it->second);
+std::vector<std::string> kindsOf(const std::vector<CalibrationTarget>& targets) {
+    std::vector<std::string> kinds;
+    for (const auto& t : targets)
+        if (std::find(kinds.begin(), kinds.end(), t.test) == kinds.end()) kinds.push_back(t.test);
+    return kinds;
 }
 
-// Abscissa at the peak of a test (m or rad), for the simulated test's extent.
-std::optional<double> peakAbscissa(const TestAnalysis& t) {
-    if (t.force) return std::abs(t.force->displacementAtPeak_m());
-    if (t.torsion) return std::abs(t.torsion->angleAtPeak_rad());
-    return std::nullopt;
+bool isKind(const std::string& s) {
+    try {
+        parseTestKind(s);
+        return true;
+    } catch (const Error&) {
+        return false;
+    }
 }
 
-std::string fmt(double v, int digits = 4) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << v;
-    return os.str();
+// The default specs of one kind (slope, peak, peak position) among `specs`.
+std::vector<std::string> specsOfKind(const std::vector<std::string>& specs, const std::string& kind) {
+    std::vector<std::string> out;
+    for (const auto& s : specs)
+        if (s.rfind(kind + ".", 0) == 0) out.push_back(s);
+    return out;
+}
+
+// "part=end" -> a test filter (and its negation).
+std::function<bool(const TestAnalysis&)> groupFilter(const std::string& spec, bool inGroup) {
+    const auto eq = spec.find('=');
+    const std::string field = spec.substr(0, eq), value = spec.substr(eq + 1);
+    if (field != "part" && field != "moisture_group" && field != "direction")
+        throw Error("--holdout '" + spec + "': a group is part=..., moisture_group=... or direction=...");
+    return [field, value, inGroup](const TestAnalysis& t) {
+        const std::string& v = field == "part" ? t.part : field == "moisture_group" ? t.moistureGroup : t.direction;
+        return (v == value) == inGroup;
+    };
+}
+
+bool isStrengthFactor(const std::string& name, const fitting::BondParameterNames& n) {
+    return name == n.normalStrength || name == n.shearStrength;
+}
+
+// Everything one calibration needs that does not change between its folds.
+struct Context {
+    const Study& study;
+    const StudyAnalysisResult& analysis;
+    const CalibrationWorkflowOptions& options;
+    fitting::RunPool& pool;
+    fitting::BondParameterNames names;
+    ParameterSet base;  // with the study's particle size
+    double particleDiameter_m = 0.0;
+    const fitting::EffectivePropertyMap* map = nullptr;
+};
+
+fitting::CalibrationParams engineParams(const CalibrationWorkflowOptions& o) {
+    fitting::CalibrationParams p;
+    p.preset = o.preset;
+    p.replicates = o.replicates;
+    p.seed = o.seed;
+    return p;
+}
+
+CalibrationRun calibrateTargets(const Context& c, const std::vector<CalibrationTarget>& targets, Feedback& feedback) {
+    CalibrationRun run;
+    run.targets = targets;
+    fitting::StagedCalibrationParams sp;
+    sp.engine = engineParams(c.options);
+    sp.targets = targets;
+    sp.normalStrength = c.names.normalStrength;
+    sp.shearStrength = c.names.shearStrength;
+    std::vector<CalibrationFactor> explicitFactors = c.options.factors;
+    if (explicitFactors.empty() && c.options.ranges == "study") explicitFactors = fitting::studyBondFactors();
+    else if (explicitFactors.empty() && c.options.ranges != "data")
+        throw Error("--ranges '" + c.options.ranges + "': expected data, study or name:low:high,...");
+    if (explicitFactors.empty()) {
+        fitting::CalibrationStartParams p;
+        p.names = c.names;
+        p.base = c.base;
+        p.particleDiameter_m = c.particleDiameter_m;
+        p.tests = measuredMechanics(targets);
+        p.stiffnessRangeFactor = c.options.stiffnessRangeFactor;
+        p.strengthRangeFactor = c.options.strengthRangeFactor;
+        run.start = fitting::startFromData(*c.map, p);
+        sp.stiffnessFactors = run.start.stiffnessFactors;
+        sp.strengthFactors = run.start.strengthFactors;
+    } else {
+        run.start.start = c.base;
+        for (const auto& f : explicitFactors) {
+            if (!c.base.values.count(f.name))
+                throw Error("factor '" + f.name + "' is not a parameter of the base set '" + c.base.name + "'");
+            run.start.start.values[f.name] = f.mid();
+            (isStrengthFactor(f.name, c.names) ? sp.strengthFactors : sp.stiffnessFactors).push_back(f);
+        }
+        run.start.stiffnessFactors = sp.stiffnessFactors;
+        run.start.strengthFactors = sp.strengthFactors;
+        run.start.sources["ranges"] = c.options.ranges == "study" && c.options.factors.empty()
+                                          ? "the study's Table 3 (--ranges study)"
+                                          : "given (--ranges)";
+    }
+    sp.start = run.start.start;
+    run.result = fitting::calibrateStaged(c.pool, sp, feedback);
+    return run;
+}
+
+// The rows of `S` (targets then candidates of the main identifiability run)
+// whose ids are among `ids`, in that order.
+Eigen::MatrixXd rowsFor(const fitting::IdentifiabilityReport& r, const std::vector<std::string>& ids) {
+    Eigen::MatrixXd out(static_cast<int>(ids.size()), r.sensitivity.cols());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        int k = -1;
+        for (std::size_t j = 0; j < r.rows.size(); ++j)
+            if (r.rows[j] == ids[i] || r.rows[j] == ids[i] + " (candidate)") k = static_cast<int>(j);
+        out.row(static_cast<int>(i)) = k >= 0 ? Eigen::RowVectorXd(r.sensitivity.row(k))
+                                              : Eigen::RowVectorXd::Zero(r.sensitivity.cols());
+    }
+    return out;
 }
 
 }  // namespace
-
-std::pair<double, std::string> modelRadius(const Study& study, const CalibrationWorkflowOptions& options) {
-    if (options.radius_m > 0) return {options.radius_m, options.radiusKind};
-    // Equal-area circle of the study's own section records (U x t of the
-    // thin-wall U, DESIGN.md), averaged over the specimens that have one.
-    double area = 0.0;
-    int n = 0;
-    const auto it = study.results.find("sections");
-    if (it != study.results.end() && it->is_object())
-        for (const auto& [id, rec] : it->items()) {
-            const auto U = rec.find("U_mm"), t = rec.find("t_mm");
-            if (U != rec.end() && t != rec.end() && U->is_number() && t->is_number() && U->get<double>() > 0 &&
-                t->get<double>() > 0) {
-                area += U->get<double>() * t->get<double>() * 1e-6;
-                ++n;
-            }
-        }
-    if (n == 0) return {3.5e-3, "default 3.5 mm (the study has no section records with U_mm and t_mm)"};
-    const double r = std::sqrt(area / n / std::numbers::pi);
-    std::ostringstream os;
-    // The radius itself is printed beside these words (summary, radius_mm).
-    os << "equal-area circle of the mean U x t over " << n << " section records";
-    return {r, os.str()};
-}
 
 double studyErrorPercent(const std::string& id) {
     // Zhang et al. (2025), validation errors (DESIGN.md section 1).
@@ -79,280 +143,207 @@ double studyErrorPercent(const std::string& id) {
     return -1.0;
 }
 
-namespace {
-
-StudyAnalysisResult curveAnalysis(const Study& study, Feedback& feedback) {
-    StudyAnalysisOptions ao;
-    ao.analyseImages = false;  // calibration needs curve features only
-    NullFeedback quiet;
-    StudyAnalysisResult analysis = analyseStudy(study, ao, quiet);
-    feedback.throwIfCancelled();
-    return analysis;
-}
-
-}  // namespace
-
-std::vector<CalibrationTarget> measuredTargets(const Study& study, const std::vector<std::string>& specs,
-                                               const CalibrationWorkflowOptions& options, Feedback& feedback) {
-    if (specs.empty()) return {};
-    return measuredTargets(study, curveAnalysis(study, feedback), specs, options);
-}
-
-std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAnalysisResult& analysis,
-                                               const std::vector<std::string>& specs,
-                                               const CalibrationWorkflowOptions& options) {
-    std::vector<CalibrationTarget> out;
-    for (const auto& fullSpec : specs) {
-        // "<test>.<feature>" or "<test>.<feature>:<weight>" (joint calibration).
-        std::string spec = fullSpec;
-        double weight = 1.0;
-        if (const auto colon = spec.find(':'); colon != std::string::npos) {
-            const std::string w = spec.substr(colon + 1);
-            try {
-                std::size_t used = 0;
-                weight = std::stod(w, &used);
-                if (used != w.size()) throw std::invalid_argument(w);
-            } catch (const std::exception&) {
-                throw Error("target '" + fullSpec + "': the weight after ':' must be a number");
-            }
-            if (!(weight > 0.0) || !std::isfinite(weight))
-                throw Error("target '" + fullSpec + "': the weight must be positive");
-            spec = spec.substr(0, colon);
-        }
-        const auto dot = spec.find('.');
-        if (dot == std::string::npos) throw Error("target '" + spec + "': expected <test>.<feature>, e.g. bending.peak_force_N");
-        CalibrationTarget t;
-        t.test = spec.substr(0, dot);
-        t.feature = spec.substr(dot + 1);
-        t.weight = weight;
-        const TestKind kind = parseTestKind(t.test);
-        double sum = 0.0;
-        int n = 0;
-        const TestRecord* first = nullptr;
-        for (const auto& ta : analysis.tests) {
-            if (ta.kind != kind || !ta.error.empty()) continue;
-            const auto v = featureOf(ta, t.feature);
-            if (!v) throw Error("target '" + spec + "': the curve analysis has no feature '" + t.feature + "'");
-            sum += *v;
-            ++n;
-            if (!first)
-                for (const auto& rec : study.tests)
-                    if (rec.id == ta.testId) first = &rec;
-        }
-        if (n == 0) throw Error("target '" + spec + "': the study has no analysed " + t.test + " test");
-        t.measured = sum / n;
-        SimulationRequest& q = t.request;
-        q.protocol.kind = kind;
-        // Run the virtual test past the measured peak (mean abscissa at the
-        // peak x overrun) so that a simulated peak near the measured one can
-        // show; without breakage the "peak" is the end point.
-        double xSum = 0.0;
-        int xn = 0;
-        for (const auto& ta : analysis.tests)
-            if (ta.kind == kind && ta.error.empty())
-                if (const auto x = peakAbscissa(ta)) {
-                    xSum += *x;
-                    ++xn;
-                }
-        if (xn > 0 && options.extentOverrun > 0) q.protocol.endDisplacement = options.extentOverrun * xSum / xn;
-        const auto [radius, radiusKind] = modelRadius(study, options);
-        q.specimen.radius_m = radius;
-        q.specimen.radiusKind = radiusKind;
-        if (first) {
-            if (first->rateSi) q.protocol.rateSi = *first->rateSi;
-            if (first->span_m) q.protocol.span_m = *first->span_m;
-            if (const Specimen* s = study.findSpecimen(first->specimenId)) {
-                if (s->length_m) q.specimen.length_m = *s->length_m;
-                if (kind == TestKind::Torsion) q.protocol.direction = s->direction;
-            }
-            if (!first->curve.empty()) t.measuredCurve = first->curve;
-        }
-        out.push_back(std::move(t));
-    }
-    return out;
-}
-
 CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulator,
                                          const fitting::SimulatorFactory& factory,
                                          const CalibrationWorkflowOptions& options, Feedback& feedback) {
+    const auto t0 = std::chrono::steady_clock::now();
     CalibrationWorkflowResult r;
-    const StudyAnalysisResult analysis = curveAnalysis(study, feedback);  // once for all targets
-    r.targets = measuredTargets(study, analysis, options.targets, options);
-    CalibrationWorkflowOptions heldOptions = options;
-    heldOptions.extentOverrun = options.validationOverrun;
-    r.heldOut = measuredTargets(study, analysis, options.holdout, heldOptions);
-    fitting::RunPoolOptions po;
-    po.jobs = options.jobs;
-    po.cacheFolder = study.folder / "calibration" / "cache";
-    // Simulated curves are read by the same curve analysis as the measured ones.
+    // The curves and the section images (the model's geometry comes from them).
+    StudyAnalysisOptions ao;
+    ao.analyseImages = !study.images.empty();
+    NullFeedback quiet;
+    const StudyAnalysisResult analysis = analyseStudy(study, ao, quiet);
+    feedback.throwIfCancelled();
+    for (const auto& w : analysis.warnings)
+        if (w.find("section analysis failed") != std::string::npos || w.find("no scale") != std::string::npos)
+            r.warnings.push_back(w);
+
+    // What is calibrated on and what is held out.
+    TargetOptions to;
+    to.radius_m = options.radius_m;
+    to.radiusKind = options.radiusKind;
+    to.extentMargin = options.extentMargin;
+    TargetOptions vo = to;
+    vo.extentMargin = options.validationMargin;
+    const std::vector<std::string> allSpecs = options.targets.empty() ? defaultTargetSpecs(analysis, to) : options.targets;
+    std::vector<std::string> specs = allSpecs, heldSpecs;
+    std::string group;
+    bool loko = false;
+    for (const auto& h : options.holdout) {
+        if (h == "auto") loko = true;
+        else if (h == "none") continue;
+        else if (h.find('=') != std::string::npos) group = h;
+        else if (isKind(h)) {
+            auto of = specsOfKind(allSpecs, h);
+            if (of.empty()) of = defaultTargetSpecs(analysis, to), of = specsOfKind(of, h);
+            if (of.empty()) throw Error("--holdout " + h + ": the study has no analysed " + h + " test");
+            heldSpecs.insert(heldSpecs.end(), of.begin(), of.end());
+        } else {
+            heldSpecs.push_back(h);  // <kind>.<feature>
+        }
+    }
+    for (const auto& h : heldSpecs) {
+        const std::string kind = h.substr(0, h.find('.'));
+        specs.erase(std::remove_if(specs.begin(), specs.end(), [&](const std::string& s) {
+                        return s.rfind(kind + ".", 0) == 0;
+                    }), specs.end());
+    }
+    if (!group.empty()) {
+        to.include = groupFilter(group, false);
+        vo.include = groupFilter(group, true);
+    }
+    if (specs.empty()) throw Error("calibration: nothing is left to calibrate on once the held-out tests are removed");
+    std::vector<CalibrationTarget> targets = measuredTargets(study, analysis, specs, to);
+    if (!group.empty()) r.heldOut = measuredTargets(study, analysis, specs, vo);
+    else if (!heldSpecs.empty()) r.heldOut = measuredTargets(study, analysis, heldSpecs, vo);
+    for (const auto& t : targets) r.sections.emplace(t.test, ModelSection{t.request.specimen.radius_m, t.request.specimen.radiusKind,
+                                                                          t.request.specimen.radiusKind.rfind("DEFAULT", 0) == 0});
+    for (const auto& [kind, s] : r.sections)
+        if (s.isDefault) r.warnings.push_back(kind + ": model section " + s.source);
+
+    // One sphere size for the whole study, from its mean section.
+    double rSum = 0;
+    for (const auto& [kind, s] : r.sections) rSum += s.radius_m;
+    const double rRef = rSum / static_cast<double>(r.sections.size());
     fitting::LabFeatureSimulator analysed(simulator);
     fitting::SimulatorFactory analysedFactory;
     if (factory) analysedFactory = [factory] { return std::make_unique<fitting::LabFeatureSimulator>(factory()); };
+    fitting::RunPoolOptions po;
+    po.jobs = options.jobs;
+    po.cacheFolder = study.folder / "calibration" / "cache";
     fitting::RunPool pool(analysed, po, analysedFactory);
+    Context c{study, analysis, options, pool, fitting::BondParameterNames::of(analysed), options.base, 0.0, nullptr};
+    {
+        const double given = c.base.values.count(c.names.particleDiameter) ? c.base.get(c.names.particleDiameter) : 0.0;
+        SpecimenGeometry ref;
+        ref.radius_m = rRef;
+        c.particleDiameter_m = given > 0 ? given : sim::particleDiameter(sim::resolutionPreset(options.preset), ref);
+        c.base.values[c.names.particleDiameter] = c.particleDiameter_m;
+        r.particleDiameter_m = c.particleDiameter_m;
+    }
 
-    fitting::CalibrationParams p;
-    p.factors = options.factors;
-    p.targets = r.targets;
-    p.base = options.base;
-    p.preset = options.preset;
-    p.replicates = options.replicates;
-    p.seed = options.seed;
-    p.fitStrengths = options.fitStrengths;
-    if (options.fitStrengths) {
-        // What only breakage sets: where each calibration test peaks.
-        std::vector<std::string> specs;
-        for (const auto& t : r.targets) {
-            const std::string spec = t.test + (t.request.protocol.kind == TestKind::Torsion ? ".angle_at_peak_deg"
-                                                                                            : ".displacement_at_peak_mm");
-            if (std::find(specs.begin(), specs.end(), spec) == specs.end()) specs.push_back(spec);
+    const int folds = loko ? static_cast<int>(kindsOf(targets).size()) : 0;
+    const double share = 1.0 / (1.0 + 0.7 * (loko && folds >= 2 ? folds : 0) + 0.1);
+    {
+        SubFeedback fb(feedback, 0.0, 0.05);
+        fitting::EffectivePropertyMapParams mp;
+        mp.base = c.base;
+        mp.preset = options.preset;
+        mp.particleDiameter_m = c.particleDiameter_m;
+        mp.unitRadius_m = rRef;
+        r.map = fitting::measureEffectiveProperties(pool, c.names, mp, fb);
+        c.map = &r.map;
+    }
+    double at = 0.05;
+    {
+        SubFeedback fb(feedback, at, at + share * 0.95);
+        feedback.message("calibration on " + std::to_string(targets.size()) + " targets");
+        r.main = calibrateTargets(c, targets, fb);
+        at += share * 0.95;
+    }
+    feedback.throwIfCancelled();
+
+    // Identifiability at the optimum; candidates: the kinds the targets lack.
+    if (options.identifiability) {
+        fitting::IdentifiabilityParams ip;
+        for (const auto* group : {&r.main.start.stiffnessFactors, &r.main.start.strengthFactors})
+            for (const auto& f : *group) ip.parameters.push_back(f.name);
+        if (std::find(ip.parameters.begin(), ip.parameters.end(), c.names.radiusScale) == ip.parameters.end())
+            ip.held.push_back(c.names.radiusScale);
+        ip.targets = r.main.targets;
+        const auto kinds = kindsOf(targets);
+        for (TestKind k : {TestKind::Tension, TestKind::Bending, TestKind::Torsion}) {
+            if (std::find(kinds.begin(), kinds.end(), toString(k)) != kinds.end()) continue;
+            ip.candidates.push_back(candidateTarget(study, analysis, k, slopeFeature(k), to));
+            ip.candidates.push_back(candidateTarget(study, analysis, k, peakFeature(k), to));
         }
-        r.strengthTargets = measuredTargets(study, analysis, specs, options);
-        p.strengthTargets = r.strengthTargets;
+        // Held-out kinds are candidates too, at their own geometry.
+        for (const auto& h : r.heldOut) {
+            CalibrationTarget cnd = h;
+            if (std::find(kinds.begin(), kinds.end(), h.test) == kinds.end()) ip.candidates.push_back(cnd);
+        }
+        ip.preset = options.preset;
+        ip.seed = options.seed;
+        SubFeedback fb(feedback, at, at + 0.1 * share);
+        r.identifiability = fitting::identifiability(pool, r.main.result.optimum, ip, fb);
+        at += 0.1 * share;
     }
-    const double calEnd = options.crossValidate ? 0.6 : 0.9;
-    {
-        SubFeedback fb(feedback, 0.0, calEnd);
-        r.calibration = fitting::calibrate(pool, p, fb);
+
+    // The shape of every calibrated test's curve against the lab's.
+    for (std::size_t i = 0; i < r.main.result.confirmationTests.size() && i < r.main.result.confirmationRuns.size(); ++i) {
+        const std::string& test = r.main.result.confirmationTests[i];
+        std::vector<Curve> measured;
+        for (const auto& t : targets)
+            if (t.test == test && measured.empty()) measured = t.measuredCurves;
+        r.shapeTests.push_back(test);
+        r.shapes.push_back(fitting::checkCurveShape(measured, r.main.result.confirmationRuns[i].curve, options.shapeGate));
     }
-    {
-        SubFeedback fb(feedback, calEnd, options.crossValidate ? 0.7 : 1.0);
-        r.validation = fitting::validate(pool, r.calibration.optimum, r.heldOut, options.preset, options.replicates,
-                                         options.seed, fb);
-    }
-    if (options.crossValidate) {
-        SubFeedback fb(feedback, 0.7, 1.0);
-        p.targets.insert(p.targets.end(), r.heldOut.begin(), r.heldOut.end());
-        r.folds = fitting::crossValidate(pool, p, fb);
+
+    // Validation.
+    if (loko && folds >= 2) {
+        r.validationKind = "leave one test kind out: calibrated on the others, each predicted";
+        int f = 0;
+        for (const auto& kind : kindsOf(targets)) {
+            feedback.throwIfCancelled();
+            SubFeedback fb(feedback, at + f * 0.7 * share, at + (f + 1) * 0.7 * share);
+            ++f;
+            std::vector<CalibrationTarget> rest;
+            for (const auto& t : targets)
+                if (t.test != kind) rest.push_back(t);
+            const auto held = measuredTargets(study, analysis, specsOfKind(specs, kind), vo);
+            feedback.message("validation: calibrate without " + kind);
+            ValidationFold fold;
+            fold.heldOut = kind;
+            for (const auto& t : rest) fold.calibratedOn.push_back(t.id());
+            const CalibrationRun run = calibrateTargets(c, rest, fb);
+            fold.optimum = run.result.optimum;
+            fold.prediction = fitting::validate(pool, fold.optimum, held, options.preset, options.replicates,
+                                                options.seed, fb);
+            if (r.identifiability) {
+                // What this fold's targets leave open, from the sensitivities at the main optimum.
+                std::vector<std::string> restIds, heldIds;
+                for (const auto& t : rest) restIds.push_back(t.id());
+                for (const auto& t : held) heldIds.push_back(t.id());
+                fitting::IdentifiabilityParams ip;
+                for (const auto& q : r.identifiability->parameters)
+                    if (q.calibrated) ip.parameters.push_back(q.name);
+                Eigen::MatrixXd S(static_cast<int>(restIds.size() + heldIds.size()),
+                                  static_cast<int>(ip.parameters.size()));
+                const Eigen::MatrixXd all = rowsFor(*r.identifiability, restIds);
+                const Eigen::MatrixXd cand = rowsFor(*r.identifiability, heldIds);
+                S.topRows(all.rows()) = all.leftCols(S.cols());
+                S.bottomRows(cand.rows()) = cand.leftCols(S.cols());
+                fold.undetermined = fitting::analyseSensitivity(S, rest, held, fold.optimum, ip).undetermined();
+            }
+            r.heldOut.insert(r.heldOut.end(), held.begin(), held.end());
+            r.folds.push_back(std::move(fold));
+        }
+    } else if (!r.heldOut.empty()) {
+        r.validationKind = group.empty() ? "held-out tests: not calibrated on, predicted"
+                                         : "held-out group " + group + ": calibrated on the other tests, predicted";
+        ValidationFold fold;
+        fold.heldOut = group.empty() ? std::string("held-out tests") : group;
+        for (const auto& t : targets) fold.calibratedOn.push_back(t.id());
+        fold.optimum = r.main.result.optimum;
+        SubFeedback fb(feedback, at, 1.0);
+        fold.prediction = fitting::validate(pool, fold.optimum, r.heldOut, options.preset, options.replicates,
+                                            options.seed, fb);
+        r.folds.push_back(std::move(fold));
+    } else {
+        r.validationKind = loko ? "none: the study has one test kind, so no kind can be left out"
+                                : "none (--holdout none)";
     }
     r.runs = pool.stats();
-
-    std::ostringstream s;
-    s << "Calibration of " << (study.title.empty() ? study.folder.string() : study.title) << " (preset "
-      << options.preset << ", " << options.replicates << " replicate(s))\n";
-    s << "Significant factors: ";
-    for (std::size_t i = 0; i < r.calibration.significant.size(); ++i)
-        s << (i ? ", " : "") << r.calibration.significant[i];
-    s << "\nCalibrated parameters:\n";
-    for (const auto& f : options.factors) s << "  " << f.name << " = " << fmt(r.calibration.optimum.values.at(f.name)) << "\n";
-    s << "Model section: circle of radius " << fmt(r.targets.front().request.specimen.radius_m * 1e3, 3) << " mm, "
-      << r.targets.front().request.specimen.radiusKind << "\n";
-    if (r.calibration.strengthsFitted)
-        s << "No bond broke at the stiffness optimum, so a strength stage fitted S_n and both strengths "
-             "to the peak(s) and where they occur ("
-          << r.calibration.strength.runs.size() << " runs)\n";
-    std::vector<fitting::CalibrationTarget> shown = r.targets;
-    if (r.calibration.strengthsFitted) shown.insert(shown.end(), r.strengthTargets.begin(), r.strengthTargets.end());
-    s << "Calibration targets (confirmation run):\n";
-    for (const auto& t : shown)
-        s << "  " << t.id() << ": measured " << fmt(t.measured) << ", simulated "
-          << fmt(r.calibration.confirmed.at(t.id())) << ", R_f " << fmt(r.calibration.confirmedErrorPercent.at(t.id()), 3)
-          << " %\n";
-    s << "Validation on held-out tests:\n";
-    for (const auto& v : r.validation.rows) {
-        const std::string id = v.test + "." + v.feature;
-        const double se = studyErrorPercent(id);
-        if (!std::isfinite(v.simulated)) {
-            s << "  " << id << ": measured " << fmt(v.measured) << ", simulated n/a (" << v.note << ")";
-            s << (se >= 0 ? "  -> WE DO NOT BEAT THE STUDY on this held-out test\n" : "\n");
-            continue;
-        }
-        s << "  " << id << ": measured " << fmt(v.measured) << ", simulated " << fmt(v.simulated) << ", R_f "
-          << fmt(v.relativeErrorPercent, 3) << " %";
-        if (v.rk) s << ", R_k " << fmt(*v.rk, 3);
-        if (se >= 0) {
-            s << "  | study: R_f " << se << " %" << (id == "tension.peak_force_N" ? ", R_k 0.97" : "");
-            s << (v.relativeErrorPercent <= se ? "  -> we beat the study\n"
-                                               : "  -> WE DO NOT BEAT THE STUDY on this held-out test\n");
-        } else {
-            s << "  | study: no published error\n";
-        }
-    }
-    for (const auto& f : r.folds)
-        for (const auto& v : f.prediction.rows)
-            s << "Cross-validation, calibrated without " << f.heldOutTest << ": " << v.test << "." << v.feature
-              << " R_f " << fmt(v.relativeErrorPercent, 3) << " %\n";
-    for (const auto& w : r.calibration.warnings) s << "Warning: " << w << "\n";
-    s << "Runs: " << r.runs.requested << " requested, " << r.runs.simulated << " simulated, " << r.runs.cached
-      << " from the cache, " << r.runs.corrupted << " corrupted cache entries rerun\n";
-    r.summary = s.str();
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.summary = calibrationSummary(study, options, r);
+    feedback.setProgress(1.0);
     return r;
 }
 
-json CalibrationWorkflowResult::toJson() const {
-    json j = calibration.toJson();
-    j["validation"] = validation.toJson();
-    for (auto& row : j["validation"]) {
-        const double se = studyErrorPercent(row["test"].get<std::string>() + "." + row["feature"].get<std::string>());
-        row["study_R_f_percent"] = se >= 0 ? json(se) : json(nullptr);
-        row["beats_study"] = se >= 0 ? json(row["R_f_percent"].get<double>() <= se) : json(nullptr);
-    }
-    j["cross_validation"] = fitting::toJson(folds);
-    json targetsJ = json::array();
-    for (const auto& t : targets)
-        targetsJ.push_back({{"id", t.id()}, {"measured", t.measured}, {"weight", t.weight}, {"stage", "calibration"}});
-    if (calibration.strengthsFitted)
-        for (const auto& t : strengthTargets)
-            targetsJ.push_back({{"id", t.id()}, {"measured", t.measured}, {"weight", t.weight}, {"stage", "strength"}});
-    j["targets"] = targetsJ;
-    j["runs"] = {{"requested", runs.requested}, {"simulated", runs.simulated}, {"cached", runs.cached},
-                 {"corrupted", runs.corrupted}};
-    return j;
-}
-
-void writeCalibration(const CalibrationWorkflowResult& r, const std::filesystem::path& folder) {
-    std::filesystem::create_directories(folder);
-    writeFileAtomically(folder / "screening.csv", r.calibration.screening.toCsv());
-    writeFileAtomically(folder / "steepest.csv", r.calibration.steepest.toCsv());
-    writeFileAtomically(folder / "ccd.csv", r.calibration.ccd.toCsv());
-    writeFileAtomically(folder / "confirmation.csv", r.calibration.confirmation.toCsv());
-    writeFileAtomically(folder / "anova_screening.json", r.calibration.screening.analysis.dump(2));
-    writeFileAtomically(folder / "anova_ccd.json", r.calibration.ccd.analysis.dump(2));
-    const auto& o = r.calibration.optimum;
-    writeFileAtomically(folder / "optimum.json",
-                        json({{"name", o.name}, {"values", o.values}, {"options", o.options}}).dump(2));
-    std::ostringstream v;
-    v << "test,feature,measured,simulated,R_f_percent,R_k,study_R_f_percent\n";
-    for (const auto& row : r.validation.rows) {
-        const double se = studyErrorPercent(row.test + "." + row.feature);
-        // A held-out feature the simulated curve does not give is left empty.
-        auto num = [](double x) {
-            std::ostringstream o;
-            if (std::isfinite(x)) o << x;
-            return o.str();
-        };
-        v << row.test << ',' << row.feature << ',' << row.measured << ',' << num(row.simulated) << ','
-          << num(row.relativeErrorPercent) << ',' << (row.rk ? fmt(*row.rk, 6) : "") << ',' << (se >= 0 ? fmt(se) : "")
-          << '\n';
-    }
-    writeFileAtomically(folder / "validation.csv", v.str());
-    if (r.calibration.strengthsFitted) {
-        writeFileAtomically(folder / "strength.csv", r.calibration.strength.toCsv());
-        writeFileAtomically(folder / "strength_confirmation.csv", r.calibration.strengthConfirmation.toCsv());
-        writeFileAtomically(folder / "anova_strength.json", r.calibration.strength.analysis.dump(2));
-    }
-    // Curves for overlays: measured (first test of the kind) and simulated at the optimum.
-    const auto curves = folder / "curves";
-    std::filesystem::create_directories(curves);
-    auto writeMeasured = [&](const std::vector<fitting::CalibrationTarget>& ts) {
-        for (const auto& t : ts)
-            if (t.measuredCurve && !t.measuredCurve->x.empty())
-                writeCurveCsv(curves / (t.test + "_measured.csv"), *t.measuredCurve);
-    };
-    writeMeasured(r.targets);
-    writeMeasured(r.heldOut);
-    const auto& cr = r.calibration.confirmationRuns;
-    for (std::size_t i = 0; i < cr.size() && i < r.calibration.confirmationTests.size(); ++i)
-        if (!cr[i].curve.x.empty())
-            writeCurveCsv(curves / (r.calibration.confirmationTests[i] + "_simulated.csv"), cr[i].curve);
-    // validation.simulated holds one run per held-out test, in first-seen order.
-    std::vector<std::string> heldTests;
-    for (const auto& t : r.heldOut)
-        if (std::find(heldTests.begin(), heldTests.end(), t.test) == heldTests.end()) heldTests.push_back(t.test);
-    for (std::size_t i = 0; i < heldTests.size() && i < r.validation.simulated.size(); ++i)
-        if (!r.validation.simulated[i].curve.x.empty())
-            writeCurveCsv(curves / (heldTests[i] + "_simulated.csv"), r.validation.simulated[i].curve);
-    writeFileAtomically(folder / "calibration.json", r.toJson().dump(2));
-    writeFileAtomically(folder / "summary.txt", r.summary);
+std::vector<fitting::ValidationRow> CalibrationWorkflowResult::validationRows() const {
+    std::vector<fitting::ValidationRow> rows;
+    for (const auto& f : folds) rows.insert(rows.end(), f.prediction.rows.begin(), f.prediction.rows.end());
+    return rows;
 }
 
 }  // namespace petiolab::app

@@ -1,85 +1,110 @@
 #pragma once
-// `petiolab calibrate STUDY` below the widgets (issue 6): measured targets
-// from the study's own curves, the calibration path through any Simulator,
-// validation on held-out tests, and the calibration/ folder with designs
-// (CSV), ANOVAs (JSON), the optimum parameter set (JSON usable by `petiolab
-// simulate --params`), the validation table beside the study's own errors,
-// and a plain summary. Every run is cached in calibration/cache/.
+// `petiolab calibrate STUDY` below the widgets: a calibration that fits any
+// lab's specimens (issue 12). From the study's own tests: the model section,
+// joint targets weighted by the lab's replicate scatter, virtual tests that run
+// past the measured failure; from the packing: its effective-property map
+// (EffectivePropertyMap.h), inverted on the measured moduli and strengths for
+// the start and the ranges; then the staged DOE path (stiffness, strength),
+// the identifiability of every parameter at the optimum, the curve-shape gate
+// of every test, and validation on tests held out of a calibration: by default
+// leave one test kind out (calibrate on the others, predict it). Everything
+// goes into calibration/ (CalibrationWriter.h); every run is cached in
+// calibration/cache/, so a re-run simulates nothing.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "core/Feedback.h"
 #include "app/workflow/StudyAnalysis.h"
+#include "app/workflow/calibration/CalibrationTargets.h"
+#include "core/Feedback.h"
 #include "core/Study.h"
-#include "fitting/calibration/Calibration.h"
+#include "fitting/calibration/CalibrationStart.h"
+#include "fitting/calibration/CurveShapeGate.h"
+#include "fitting/calibration/EffectivePropertyMap.h"
+#include "fitting/calibration/Identifiability.h"
+#include "fitting/calibration/StagedCalibration.h"
 #include "fitting/calibration/Validation.h"
 
 namespace petiolab::app {
 
 struct CalibrationWorkflowOptions {
-    std::vector<std::string> targets{"bending.peak_force_N"};  // "<test kind>.<feature>"
-    std::vector<std::string> holdout{"tension.peak_force_N", "tension.stiffness_N_per_mm", "torsion.peak_torque_Nmm",
-                                     "torsion.G_MPa"};
-    std::vector<fitting::CalibrationFactor> factors = fitting::studyBondFactors();
+    // "<test kind>.<feature>[:weight]"; empty = the study's joint targets
+    // (defaultTargetSpecs: every kind's slope, peak and peak position).
+    std::vector<std::string> targets;
+    // "auto": leave one test kind out, when the study has two or more; test
+    // kinds or "<kind>.<feature>": held out of the calibration and predicted;
+    // "<field>=<value>" (part, moisture_group, direction): that group's tests
+    // held out; "none".
+    std::vector<std::string> holdout{"auto"};
+    // "data": start and ranges from the study's own moduli and strengths;
+    // "study": the paper's Table 3 (fitting::studyBondFactors).
+    std::string ranges = "data";
+    std::vector<fitting::CalibrationFactor> factors;  // given explicitly: these, instead of `ranges`
     ParameterSet base;           // the other model parameters (the CLI loads a preset)
     std::string preset = "coarse";
     int replicates = 1;
     int jobs = 0;
     std::uint64_t seed = 1;
-    // Circle standing in for the section; 0 = the equal-area circle of the
-    // study's section records (modelRadius).
-    double radius_m = 0.0;
+    double radius_m = 0.0;       // > 0: this circle for every test
     std::string radiusKind = "as given";
-    // Each calibration test runs to this multiple of the measured mean
-    // abscissa at the peak (0 = the solver's default extent): to the peak, as
-    // the study calibrated the peak force; the strength stage runs 1.5x as far
-    // (CalibrationParams::strengthExtentFactor). Held-out tests run
-    // validationOverrun as far, so their simulated peak can show.
-    double extentOverrun = 1.0;
-    double validationOverrun = 1.5;
-    // Fit the bond strengths when the stiffness optimum breaks no bond
-    // (targets: the abscissa at the peak of each calibration test).
-    bool fitStrengths = true;
-    bool crossValidate = false;
+    double extentMargin = 0.25;      // past the group's failure
+    double validationMargin = 0.5;   // held-out tests
+    double stiffnessRangeFactor = 1.5;
+    double strengthRangeFactor = 1.5;
+    bool identifiability = true;
+    fitting::CurveShapeGateParams shapeGate;
+};
+
+// One calibration of a set of targets: where it started and what it gave.
+struct CalibrationRun {
+    std::vector<fitting::CalibrationTarget> targets;
+    fitting::CalibrationStart start;
+    fitting::StagedCalibrationResult result;
+};
+
+// A calibration without some tests, and its prediction of them.
+struct ValidationFold {
+    std::string heldOut;                    // "torsion", "moisture_group=III", ...
+    std::vector<std::string> calibratedOn;  // target ids
+    ParameterSet optimum;
+    fitting::ValidationResult prediction;
+    std::vector<std::string> undetermined;  // what the fold's targets leave open, and which test would close it
 };
 
 struct CalibrationWorkflowResult {
-    fitting::CalibrationResult calibration;
-    fitting::ValidationResult validation;
-    std::vector<fitting::CrossValidationFold> folds;
-    std::vector<fitting::CalibrationTarget> targets;
-    std::vector<fitting::CalibrationTarget> heldOut;
-    std::vector<fitting::CalibrationTarget> strengthTargets;  // used when the strength stage ran
+    CalibrationRun main;
+    fitting::EffectivePropertyMap map;
+    std::optional<fitting::IdentifiabilityReport> identifiability;
+    std::vector<std::string> shapeTests;
+    std::vector<fitting::CurveShapeVerdict> shapes;  // per test of the main calibration
+    std::string validationKind;                      // in words
+    std::vector<ValidationFold> folds;
+    std::vector<fitting::CalibrationTarget> heldOut; // every held-out target (over the folds)
+    std::map<std::string, ModelSection> sections;    // per test kind
+    double particleDiameter_m = 0.0;
     fitting::RunPoolStats runs;
+    double wall_s = 0.0;
+    std::vector<std::string> warnings;
     std::string summary;
     nlohmann::json toJson() const;
+    // Every held-out row of every fold.
+    std::vector<fitting::ValidationRow> validationRows() const;
 };
 
 // The study's own validation error (DESIGN.md section 1) for "<kind>.<feature>",
 // or a negative value when the study reports none.
 double studyErrorPercent(const std::string& targetId);
 
-// The model's circle: the user's radius, else the equal-area circle of the
-// study's section records, else 3.5 mm; with the words that say which.
-std::pair<double, std::string> modelRadius(const Study& study, const CalibrationWorkflowOptions& options);
-
-// Measured targets for "<kind>.<feature>" specs: the mean of that feature over
-// the study's analysed tests of that kind; the first such curve is kept for R_k.
-std::vector<fitting::CalibrationTarget> measuredTargets(const Study& study, const std::vector<std::string>& specs,
-                                                        const CalibrationWorkflowOptions& options,
-                                                        Feedback& feedback);
-
-// The same from a curve analysis already made (the workflow analyses once).
-std::vector<fitting::CalibrationTarget> measuredTargets(const Study& study, const StudyAnalysisResult& analysis,
-                                                        const std::vector<std::string>& specs,
-                                                        const CalibrationWorkflowOptions& options);
-
 CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulator,
                                          const fitting::SimulatorFactory& factory,
                                          const CalibrationWorkflowOptions& options, Feedback& feedback);
+
+// The summary text of a finished calibration (CalibrationSummary.cpp).
+std::string calibrationSummary(const Study& study, const CalibrationWorkflowOptions& options,
+                               const CalibrationWorkflowResult& result);
 
 // Writes everything into <study>/calibration/, each file atomically.
 void writeCalibration(const CalibrationWorkflowResult& result, const std::filesystem::path& folder);

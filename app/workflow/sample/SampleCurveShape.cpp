@@ -34,6 +34,15 @@ double SampleCurveShape::valueAt(double x) const {
     return peak - (peak - softenTo * peak) * std::pow(u, 1.5);
 }
 
+double pickSampleRate(double xPeak, double xPerSecond, std::initializer_list<double> ratesHz, double minSamples) {
+    double chosen = 0.0;
+    for (double f : ratesHz) {
+        chosen = f;
+        if (xPeak / (xPerSecond / f) >= minSamples) break;
+    }
+    return chosen;
+}
+
 SampledCurve sampleCurve(const SampleCurveShape& shape, double xPerSecond, double rateHz, double noiseSd,
                          int xDecimals, int yDecimals, SampleRandom& random) {
     SampledCurve c;

@@ -12,6 +12,7 @@
 // slope k, so the initial slope of the linear part is exactly k and the
 // noiseless maximum is exactly P at x_f.
 #include <cstddef>
+#include <initializer_list>
 #include <vector>
 
 namespace petiolab::app {
@@ -48,5 +49,9 @@ struct SampledCurve {
 // `xDecimals`. The tail after a sharp drop has `tailSamples` samples.
 SampledCurve sampleCurve(const SampleCurveShape& shape, double xPerSecond, double rateHz, double noiseSd,
                          int xDecimals, int yDecimals, SampleRandom& random);
+
+// The slowest of the tester's rates that still gives `minSamples` samples up
+// to the peak: a lab sets the rate so that a curve is well resolved.
+double pickSampleRate(double xPeak, double xPerSecond, std::initializer_list<double> ratesHz, double minSamples);
 
 }  // namespace petiolab::app

@@ -58,17 +58,6 @@ int indexOf(const std::string& value, const auto& names) {
     return -1;
 }
 
-// The slowest of the tester's rates that still gives `minSamples` samples up
-// to the peak: a lab sets the rate so that a curve is well resolved.
-double pickRate(double xPeak, double xPerSecond, std::initializer_list<double> ratesHz, double minSamples) {
-    double chosen = 0.0;
-    for (double f : ratesHz) {
-        chosen = f;
-        if (xPeak / (xPerSecond / f) >= minSamples) break;
-    }
-    return chosen;
-}
-
 void checkParameters(const SampleStudyParameters& p) {
     auto positive = [](double v, const char* name) {
         if (!(v > 0.0) || !std::isfinite(v)) throw Error(std::string("sample study: ") + name + " must be positive");
@@ -194,7 +183,7 @@ SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
                     shape.saturationUnits = r.uniform(2.5, 4.0);
                     shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / shape.slope);
                     shape.sharpDrop = true;
-                    const double rateHz = pickRate(shape.peakPosition(), degPerSecond, {10, 20, 25, 50}, 400);
+                    const double rateHz = pickSampleRate(shape.peakPosition(), degPerSecond, {10, 20, 25, 50}, 400);
                     const double noise = p.noiseFraction * peak;
                     SampledCurve curve = sampleCurve(shape, degPerSecond, rateHz, noise, 3, 4, r);
                     // Left-handed tests run to negative angles and torques, as
@@ -271,8 +260,8 @@ SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
             }
             shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / k);
             const double xRate = tension ? p.tensionRate_mm_per_s : p.bendingRate_mm_per_s;
-            const double rateHz = tension ? pickRate(shape.peakPosition(), xRate, {10, 20, 50}, 300)
-                                          : pickRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300);
+            const double rateHz = tension ? pickSampleRate(shape.peakPosition(), xRate, {10, 20, 50}, 300)
+                                          : pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300);
             const double noise = p.noiseFraction * peak;
             SampledCurve curve = sampleCurve(shape, xRate, rateHz, noise, 4, 4, r);
             json truth = {

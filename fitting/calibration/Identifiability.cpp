@@ -1,0 +1,226 @@
+#include "fitting/calibration/Identifiability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include <Eigen/SVD>
+
+#include "core/Error.h"
+
+namespace petiolab::fitting {
+
+namespace {
+
+constexpr int kSensitivityStage = 30;
+constexpr double kZ95 = 1.959964;
+
+std::string fmt(double v) {
+    std::ostringstream os;
+    os.precision(3);
+    os << v;
+    return os.str();
+}
+
+std::vector<std::string> testsOf(const std::vector<CalibrationTarget>& targets) {
+    std::vector<std::string> tests;
+    for (const auto& t : targets)
+        if (std::find(tests.begin(), tests.end(), t.test) == tests.end()) tests.push_back(t.test);
+    return tests;
+}
+
+std::string listed(const std::vector<std::string>& items) {
+    std::string s;
+    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? (i + 1 == items.size() ? " and " : ", ") : "") + items[i];
+    return s;
+}
+
+double relativeError(const CalibrationTarget& t, const IdentifiabilityParams& p) {
+    const double r = t.relativeStandardError > 0 ? t.relativeStandardError : p.defaultRelativeError;
+    return std::max(r, 1e-3);
+}
+
+// Covariance of ln p from weighted rows: V diag(1 / s^2) V^T, with the
+// singular values floored so an unseen direction gets a huge variance.
+Eigen::MatrixXd covariance(const Eigen::MatrixXd& weighted, Eigen::VectorXd* singular = nullptr) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(weighted, Eigen::ComputeFullV);
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(weighted.cols());
+    s.head(svd.singularValues().size()) = svd.singularValues();
+    if (singular) *singular = s;
+    const double smax = s.size() ? s.maxCoeff() : 0.0;
+    const double floor = std::max(1e-6 * smax, 1e-12);
+    Eigen::VectorXd inv(s.size());
+    for (int k = 0; k < s.size(); ++k) inv(k) = 1.0 / std::pow(std::max(s(k), floor), 2);
+    return svd.matrixV() * inv.asDiagonal() * svd.matrixV().transpose();
+}
+
+}  // namespace
+
+IdentifiabilityReport analyseSensitivity(const Eigen::MatrixXd& S, const std::vector<CalibrationTarget>& targets,
+                                         const std::vector<CalibrationTarget>& candidates, const ParameterSet& optimum,
+                                         const IdentifiabilityParams& p) {
+    const int nt = static_cast<int>(targets.size()), nc = static_cast<int>(candidates.size());
+    const int np = static_cast<int>(p.parameters.size()), nh = static_cast<int>(p.held.size());
+    if (S.rows() != nt + nc || S.cols() != np + nh) throw Error("identifiability: the sensitivity matrix has the wrong shape");
+    IdentifiabilityReport r;
+    for (const auto& t : targets) r.rows.push_back(t.id());
+    for (const auto& t : candidates) r.rows.push_back(t.id() + " (candidate)");
+    r.columns = p.parameters;
+    r.columns.insert(r.columns.end(), p.held.begin(), p.held.end());
+    r.sensitivity = S;
+
+    Eigen::MatrixXd W(nt, np);
+    for (int i = 0; i < nt; ++i) W.row(i) = S.row(i).head(np) / relativeError(targets[i], p);
+    Eigen::VectorXd sv;
+    const Eigen::MatrixXd C = covariance(W, &sv);
+    r.singularValues.assign(sv.data(), sv.data() + sv.size());
+    const double smax = sv.size() ? sv.maxCoeff() : 0.0;
+    for (int k = 0; k < sv.size(); ++k)
+        if (sv(k) > 1e-3 * smax && sv(k) > 0) ++r.rank;
+    r.conditionNumber = sv.size() && sv.minCoeff() > 0 ? smax / sv.minCoeff() : std::numeric_limits<double>::infinity();
+
+    const std::vector<std::string> targetTests = testsOf(targets);
+    const double limit = std::log(p.determinedWithin) / kZ95;  // largest SE of ln p still "determined"
+    for (int j = 0; j < np; ++j) {
+        ParameterIdentifiability q;
+        q.name = p.parameters[j];
+        q.value = optimum.get(q.name);
+        const double se = std::sqrt(std::max(C(j, j), 0.0));
+        q.ciLow = q.value * std::exp(-kZ95 * se);
+        q.ciHigh = q.value * std::exp(kZ95 * se);
+        q.determined = se <= limit;
+        if (!q.determined) {
+            // Which test, added, would determine it: its candidate rows appended.
+            std::vector<std::string> wouldDo;
+            for (const auto& test : testsOf(candidates)) {
+                std::vector<int> rows;
+                for (int i = 0; i < nc; ++i)
+                    if (candidates[i].test == test) rows.push_back(nt + i);
+                Eigen::MatrixXd A(nt + static_cast<int>(rows.size()), np);
+                A.topRows(nt) = W;
+                for (std::size_t k = 0; k < rows.size(); ++k)
+                    A.row(nt + static_cast<int>(k)) = S.row(rows[k]).head(np) / p.defaultRelativeError;
+                if (std::sqrt(std::max(covariance(A)(j, j), 0.0)) <= limit) wouldDo.push_back(test);
+            }
+            q.note = q.name + ": not determined by the " + listed(targetTests) + " targets";
+            if (W.col(j).norm() < 1e-6 * std::max(1.0, W.norm())) q.note += " (none of them responds to it)";
+            if (!wouldDo.empty()) {
+                q.note += "; add " + listed(wouldDo);
+            } else {
+                int partner = -1;
+                double best = 0.0;
+                for (int k = 0; k < np; ++k) {
+                    if (k == j) continue;
+                    const double c = C(j, k) / std::sqrt(std::max(C(j, j) * C(k, k), 1e-300));
+                    if (std::abs(c) > best) {
+                        best = std::abs(c);
+                        partner = k;
+                    }
+                }
+                if (partner >= 0 && best > 0.9)
+                    q.note += "; only its combination with " + p.parameters[partner] + " is (correlation " + fmt(best) +
+                              ")";
+                q.note += candidates.empty() ? "" : "; no other test kind would determine it either";
+            }
+            q.note += "; 95 % interval [" + fmt(q.ciLow) + ", " + fmt(q.ciHigh) + "]";
+        }
+        r.parameters.push_back(q);
+    }
+    for (int h = 0; h < nh; ++h) {
+        ParameterIdentifiability q;
+        q.name = p.held[h];
+        q.value = optimum.get(q.name);
+        q.calibrated = false;
+        Eigen::VectorXd col(nt);
+        for (int i = 0; i < nt; ++i) col(i) = S(i, np + h) / relativeError(targets[i], p);
+        int partner = -1;
+        double best = 0.0;
+        for (int k = 0; k < np; ++k) {
+            const double denom = col.norm() * W.col(k).norm();
+            const double c = denom > 0 ? std::abs(col.dot(W.col(k))) / denom : 0.0;
+            if (c > best) {
+                best = c;
+                partner = k;
+            }
+        }
+        q.determined = false;
+        q.note = q.name + ": held at " + fmt(q.value);
+        if (col.norm() < 1e-9) q.note += "; the targets do not respond to it";
+        else if (partner >= 0 && best > 0.95)
+            q.note += "; the targets cannot tell it from " + p.parameters[partner] + " (their effects are " +
+                      fmt(100.0 * best) + " % parallel), so it is not calibrated";
+        else if (partner >= 0)
+            q.note += "; its effect differs from every calibrated parameter's (at most " + fmt(100.0 * best) +
+                      " % parallel, to " + p.parameters[partner] + "): the targets could calibrate it too";
+        r.parameters.push_back(q);
+    }
+    return r;
+}
+
+IdentifiabilityReport identifiability(RunPool& pool, const ParameterSet& optimum, const IdentifiabilityParams& p,
+                                      Feedback& feedback) {
+    std::vector<CalibrationTarget> all = p.targets;
+    all.insert(all.end(), p.candidates.begin(), p.candidates.end());
+    if (all.empty()) throw Error("identifiability: no targets");
+    std::vector<std::map<std::string, double>> points{{}};  // the optimum itself, then one step per column
+    std::vector<std::string> columns = p.parameters;
+    columns.insert(columns.end(), p.held.begin(), p.held.end());
+    for (const auto& name : columns) {
+        const double v = optimum.get(name);
+        if (!(v > 0.0)) throw Error("identifiability: parameter " + name + " must be positive (it is " + fmt(v) + ")");
+        points.push_back({{name, v * std::exp(p.logStep)}});
+    }
+    feedback.message("identifiability: " + std::to_string(columns.size()) + " parameters x " +
+                     std::to_string(testsOf(all).size()) + " tests");
+    const CalibrationStage s = evaluateAtOneSeed(pool, optimum, all, p.preset, p.seed, kSensitivityStage, points, feedback);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(static_cast<int>(all.size()), static_cast<int>(columns.size()));
+    std::vector<std::string> missing;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const double y0 = s.runs[0].values.at(all[i].id());
+        for (std::size_t j = 0; j < columns.size(); ++j) {
+            const double y = s.runs[j + 1].values.at(all[i].id());
+            if (y0 > 0 && y > 0) S(static_cast<int>(i), static_cast<int>(j)) = std::log(y / y0) / p.logStep;
+            else if (std::find(missing.begin(), missing.end(), all[i].id()) == missing.end()) missing.push_back(all[i].id());
+        }
+    }
+    std::vector<CalibrationTarget> targets = p.targets, candidates = p.candidates;
+    IdentifiabilityReport r = analyseSensitivity(S, targets, candidates, optimum, p);
+    r.runs = static_cast<int>(s.runs.size() * testsOf(all).size());
+    for (const auto& id : missing)
+        feedback.warning("identifiability: " + id + " was not given by every run; its sensitivities count as zero");
+    return r;
+}
+
+std::vector<std::string> IdentifiabilityReport::undetermined() const {
+    std::vector<std::string> out;
+    for (const auto& q : parameters)
+        if (q.calibrated && !q.determined) out.push_back(q.note);
+    return out;
+}
+
+nlohmann::json IdentifiabilityReport::toJson() const {
+    nlohmann::json m = nlohmann::json::array();
+    for (int i = 0; i < sensitivity.rows(); ++i) {
+        std::vector<double> row(sensitivity.cols());
+        for (int j = 0; j < sensitivity.cols(); ++j) row[j] = sensitivity(i, j);
+        m.push_back(row);
+    }
+    nlohmann::json ps = nlohmann::json::array();
+    for (const auto& q : parameters) {
+        nlohmann::json o = {{"name", q.name}, {"value", q.value}, {"calibrated", q.calibrated}, {"determined", q.determined}};
+        if (q.calibrated) o["ci95"] = {q.ciLow, q.ciHigh};
+        if (!q.note.empty()) o["note"] = q.note;
+        ps.push_back(o);
+    }
+    return {{"rows", rows},
+            {"columns", columns},
+            {"sensitivity_dlny_dlnp", m},
+            {"singular_values", singularValues},
+            {"rank", rank},
+            {"condition_number", std::isfinite(conditionNumber) ? nlohmann::json(conditionNumber) : nlohmann::json("inf")},
+            {"parameters", ps},
+            {"runs", runs}};
+}
+
+}  // namespace petiolab::fitting
