@@ -50,7 +50,7 @@ Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, 
     // one of them, so the start excites the specimen no more than a slow lab
     // start does.
     const double labDuration = vo.endDisplacement / vo.labRate;
-    const double periods = preset.loadingPeriodsFor(protocol.kind);
+    const double periods = s.loadingPeriods > 0 ? s.loadingPeriods : preset.loadingPeriodsFor(protocol.kind);
     const double loading = periods * a.period.period_s;
     vo.speedup = speedup > 0 ? speedup : loading > 0 ? std::max(1.0, labDuration / loading) : 1.0;
     vo.rampFraction = s.rampFraction >= 0 ? s.rampFraction : std::clamp(1.0 / periods, 0.05, 0.5);

@@ -18,6 +18,7 @@ struct DemRunSettings {
     std::string preset = "default";  // resolution / speed preset (coarse, default, fine)
     double diameter_m = 0.0;         // 0 = the preset's
     double speedup = 0.0;            // 0 = the preset's number of natural periods
+    double loadingPeriods = 0.0;     // > 0: the loading lasts this many natural periods (instead of the preset's)
     double massScale = 0.0;          // 0 = the preset's
     std::string packing;             // empty = the preset's
     std::string fixtures = "analytic";  // bending supports and indenter: "analytic" cylinders or "mesh"

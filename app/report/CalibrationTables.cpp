@@ -261,7 +261,9 @@ ReportTable startTable(const CalibrationResults& r) {
         for (const auto& n : m.value("notes", json::array())) t.rows.push_back({"map note", jsonCell(n), ""});
     }
     t.rows.push_back({"particle size (mm)", field(r.json, "particle_diameter_mm", 4), "the study's mean section"});
-    for (const auto& [kind, sec] : r.json.value("sections", json::object()).items())
+    // Bound to a local: items() of value()'s temporary would dangle.
+    const json sections = r.json.value("sections", json::object());
+    for (const auto& [kind, sec] : sections.items())
         t.rows.push_back({kind + " model radius (mm)", field(sec, "radius_mm", 4), sec.value("source", std::string())});
     return t;
 }

@@ -144,8 +144,20 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
         s.notes.push_back("no peak among the tests: the strengths start at the base values");
     }
 
-    for (const char* name : {n.normalStiffness.c_str(), n.shearStiffness.c_str(), n.contactShearModulus.c_str()})
+    for (const char* name : {n.normalStiffness.c_str(), n.shearStiffness.c_str()})
         s.stiffnessFactors.push_back(around(name, s.start.get(name), p.stiffnessRangeFactor));
+    // The contact modulus moves only bending (the indentation at its supports
+    // and indenter): a factor only when a bending slope must agree with
+    // another test's; otherwise it stays at kappa E, and says so.
+    const bool bendingSlope = bending && bending->slope;
+    if (bendingSlope && ((tension && tension->slope) || (torsion && torsion->slope)))
+        // Twice as wide (on the log scale): its effect on bending is weaker and
+        // changes sign (dented supports against a stiffened compressed side).
+        s.stiffnessFactors.push_back(around(n.contactShearModulus, s.start.get(n.contactShearModulus),
+                                            p.stiffnessRangeFactor * p.stiffnessRangeFactor));
+    else
+        s.notes.push_back("the contact modulus is held at " + fmt(map.kappa) +
+                          " x E: no bending slope to weigh against another test's");
     for (const char* name : {n.normalStrength.c_str(), n.shearStrength.c_str()})
         s.strengthFactors.push_back(around(name, s.start.get(name), p.strengthRangeFactor));
     return s;

@@ -51,7 +51,7 @@ struct CalibrationStartParams {
 
 struct CalibrationStart {
     ParameterSet start;
-    std::vector<CalibrationFactor> stiffnessFactors;  // S_n, S_t, contact modulus
+    std::vector<CalibrationFactor> stiffnessFactors;  // S_n, S_t (+ the contact modulus with bending and another slope)
     std::vector<CalibrationFactor> strengthFactors;   // sigma_b, tau_b
     double youngs_Pa = 0.0, shear_Pa = 0.0, tensile_Pa = 0.0, shearStrength_Pa = 0.0;
     // For each of E, G, sigma, tau: which test gave it, or the assumption made.

@@ -17,7 +17,7 @@ namespace petiolab::fitting {
 
 struct CurveShapeGateParams {
     double minCorrelation = 0.95;  // R_k
-    double maxDistance = 0.15;     // RMS difference / measured peak
+    double maxDistance = 0.10;     // RMS difference / measured peak
     int points = 200;              // resampling of the distance
     int maxCurves = 12;            // measured curves compared (the first ones)
 };

@@ -123,7 +123,9 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
     elastic.values[names.normalStrength] = kUnbreakable_Pa;
     elastic.values[names.shearStrength] = kUnbreakable_Pa;
     // Small strains: 0.3 % axial, about 1 % surface shear, 2 % surface bending strain.
-    const double tensionEnd = 0.003 * L, torsionEnd = 0.007 * L / r, bendingEnd = 0.3 * r;
+    // Bending to the lab's surface strain: eps = 12 r d / S^2 at midspan.
+    const double tensionEnd = 0.003 * L, torsionEnd = 0.007 * L / r;
+    const double bendingEnd = std::clamp(params.bendingStrain, 0.002, 0.1) * span * span / (12.0 * r);
 
     // Largest bond stresses (normal, shear) of the elastic runs at alpha1,
     // for the reference strengths below (linear: stress grows with the strain).
@@ -159,8 +161,8 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
     const double E0 = m.e1 * sn * d;
 
     // 2. Bending at two contact moduli: where it agrees with tension.
-    m.kappa1 = 1.0;
-    m.kappa2 = 4.0;
+    m.kappa1 = 0.25;
+    m.kappa2 = 1.5;
     qs.clear();
     for (double kappa : {m.kappa1, m.kappa2}) {
         ParameterSet p = elastic;
@@ -197,6 +199,7 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
         }
     }
 
+    const double bendingElastic = 0.3 * r;  // for the failure run's reach below
     // 3. Each test to failure in its own mode: the other strength out of reach,
     // the tested one where the elastic run's most loaded bond would reach it at
     // a third of the way (bonds are linear until they break), so the peak
@@ -214,10 +217,11 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
     const double guess = params.referenceStrain * E0;
     const double sigmaT = tensionSigma > 0 ? tensionSigma * reach / 3.0 : guess;
     const double tauQ = torsionTau > 0 ? torsionTau * reach / 3.0 : 0.7 * guess;
-    const double sigmaB = bendingSigma > 0 ? bendingSigma * reach / 3.0 : guess;
+    // The bending run's bond stress was read at bendingEnd, the failure run reaches reach x bendingElastic.
+    const double sigmaB = bendingSigma > 0 ? bendingSigma * reach * bendingElastic / bendingEnd / 3.0 : guess;
     qs = {request(TestKind::Tension, reach * tensionEnd, failureSet(sigmaT, kUnbreakable_Pa)),
           request(TestKind::Torsion, reach * torsionEnd, failureSet(kUnbreakable_Pa, tauQ)),
-          request(TestKind::Bending, reach * bendingEnd, failureSet(sigmaB, kUnbreakable_Pa))};
+          request(TestKind::Bending, reach * bendingElastic, failureSet(sigmaB, kUnbreakable_Pa))};
     feedback.message("effective-property map: tension, torsion and bending to failure");
     {
         SubFeedback fb(feedback, 0.7, 1.0);

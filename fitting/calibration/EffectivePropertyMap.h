@@ -7,9 +7,10 @@
 //   E = e(alpha) S_n d,  G = g(alpha) S_n d     alpha = S_t / S_n, d = sphere size
 // from tension and torsion slopes at two alphas (log-linear in alpha between
 // and beyond); bending's modulus at two contact moduli, giving the contact
-// modulus ratio kappa = E_contact / E at which bending and tension agree (the
-// spheres' Hertz contacts at the supports and on the compressed side make a
-// soft contact read as a soft beam, a hard one as a stiff beam); and, each
+// modulus ratio kappa = E_contact / E at which bending and tension agree (soft
+// Hertz contacts let the supports and indenter dent the beam, hard ones
+// stiffen its compressed side as it bends: one reads soft, the other stiff);
+// and, each
 // test run to failure in its own mode (the other strength out of reach), the
 // specimen's strength per bond strength:
 //   sigma_t = s_t sigma_b (tension), tau = s_q tau_b (torsion, at the surface),
@@ -40,6 +41,11 @@ struct EffectivePropertyMapParams {
     double particleDiameter_m = 0.0;  // the size the study's runs use
     double unitRadius_m = 0.0;        // the study's specimens' radius (as many particles across)
     double referenceStrain = 0.02;    // a failure strain, only when the simulator reports no bond stresses
+    // Surface strain the bending runs reach (the lab's linear range): the
+    // spheres' Hertz contacts on the compressed side stiffen a bonded beam as
+    // it bends, softer contacts less, so where bending agrees with tension
+    // depends on how far it is bent.
+    double bendingStrain = 0.02;
 };
 
 struct EffectivePropertyMap {

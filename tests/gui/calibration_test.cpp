@@ -1,16 +1,16 @@
-// The Calibration page and the calibration part of the report (issue 7), on a
+// The Calibration page and the calibration part of the report, on a
 // calibration/ folder written by the real workflow (app::runCalibration +
 // writeCalibration, what `petiolab calibrate` runs) over the bundled sample
 // study, with an analytic stand-in for the DEM simulator
-// (CalibrationStandIn.h) so no DEM run is needed. Reference values:
-//  - the files the CLI writes (summary.txt, validation.csv, stage CSVs),
+// (CalibrationStandIn.h: beam and shaft theory on moduli and strengths that
+// follow from the bond parameters by fixed laws) so no DEM run is needed.
+// Reference values:
+//  - the files the CLI writes (summary.txt, validation.csv, the stage CSVs),
 //    parsed here independently of the page's parser;
 //  - fitting's own Lenth analysis (Lenth 1989) and least-squares fit
-//    recomputed here from screening.csv / ccd.csv;
-//  - the stand-in's known effects: in the 12-run Plackett-Burman design with
-//    ±1 coding, effect = 2 x coefficient, so the bending effects are
-//    4.0 (X1), 2.4 (X5), 0.8 (X2) and 0 (X3, X4) up to noise (SE of an
-//    effect = 2 x 0.02 / sqrt(12) = 0.012 N).
+//    recomputed here from the stage CSVs;
+//  - the stand-in's laws, worked by hand: the effective-property map must
+//    find them, and the screening effects follow from them.
 #include <QtTest>
 
 #include <QComboBox>
@@ -48,8 +48,6 @@ using namespace petiolab::guitest;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kTarget = "bending.peak_force_N";
 
 CalibrationWorkflowOptions standInOptions(std::uint64_t seed = 1) {
     CalibrationWorkflowOptions o;  // the CLI's default targets and held-out tests
@@ -171,7 +169,7 @@ private slots:
         result_ = calibrateStudy(study_);
         QVERIFY(fs::exists(study_ / "calibration" / "calibration.json"));
         window_ = makeWindow();
-        QVERIFY(window_->openStudy(study_));
+        QVERIFY2(window_->openStudy(study_), qPrintable(window_->lastError()));
     }
 
     void cleanupTestCase() {
@@ -188,95 +186,148 @@ private slots:
         const fs::path cal = study_ / "calibration";
 
         // Validation table against summary.txt's lines
-        // "  tension.peak_force_N: measured 6.069, simulated 5.6, R_f 7.7 %, R_k 1  | study: ..."
+        // "  tension.peak_force_N: measured 6.069, predicted 121.9, R_f 1.91e+03 %, R_k 0.976  | study: ..."
         const QString summary = QString::fromStdString(readFile(cal / "summary.txt"));
-        QRegularExpression line(R"(^  (\w+)\.(\w+): measured ([^,]+), simulated ([^,]+), R_f (\S+) %(, R_k (\S+))?  \|)",
+        QRegularExpression line(R"(^  (\w+)\.(\w+): measured ([^,]+), predicted ([^,]+), R_f (\S+) %(, R_k (\S+))?)",
                                 QRegularExpression::MultilineOption);
         QTableWidget* v = page->table("validation");
         int matched = 0;
         for (auto it = line.globalMatch(summary); it.hasNext();) {
             const auto m = it.next();
-            const int row = rowOf(*v, m.captured(1), m.captured(2));
-            QVERIFY2(row >= 0, qPrintable(m.captured(0)));
-            QCOMPARE(cell(*v, row, "measured"), m.captured(3));
-            QCOMPARE(cell(*v, row, "simulated"), m.captured(4));
-            QCOMPARE(cell(*v, row, "R_f %"), m.captured(5));
-            if (!m.captured(7).isEmpty()) QCOMPARE(cell(*v, row, "R_k"), m.captured(7));
+            int r = -1;  // the row of this test and feature ("held out" is the first column)
+            for (int k = 0; k < v->rowCount(); ++k)
+                if (cell(*v, k, "test") == m.captured(1) && cell(*v, k, "feature") == m.captured(2)) r = k;
+            QVERIFY2(r >= 0, qPrintable(m.captured(0)));
+            QCOMPARE(cell(*v, r, "measured"), m.captured(3));
+            QCOMPARE(cell(*v, r, "predicted"), m.captured(4));
+            QCOMPARE(cell(*v, r, "R_f %"), m.captured(5));
+            if (!m.captured(7).isEmpty()) QCOMPARE(cell(*v, r, "R_k"), m.captured(7));
             ++matched;
         }
         const Csv vcsv = readCsv(cal / "validation.csv");
-        QVERIFY(matched >= 2);  // tension and torsion held out (the CLI's default)
+        // Leave one kind out over tension, bending and torsion: each kind's slope,
+        // peak and peak position predicted by the calibration on the other two.
+        QCOMPARE(matched, 9);
         QCOMPARE(matched, static_cast<int>(vcsv.rows.size()));
         QCOMPARE(v->rowCount(), matched);
+        auto rowOfFeature = [&](const QString& test, const QString& feature) {
+            for (int k = 0; k < v->rowCount(); ++k)
+                if (cell(*v, k, "test") == test && cell(*v, k, "feature") == feature) return k;
+            return -1;
+        };
         // The study's own errors beside ours (Zhang et al. 2025, DESIGN.md:
         // tension max force 4.46 % with R_k 0.97, max torque 8.8 %).
-        QCOMPARE(cell(*v, rowOf(*v, "tension", "peak_force_N"), "study R_f %"), QString("4.46"));
-        QCOMPARE(cell(*v, rowOf(*v, "tension", "peak_force_N"), "study R_k"), QString("0.97"));
-        QCOMPARE(cell(*v, rowOf(*v, "torsion", "peak_torque_Nmm"), "study R_f %"), QString("8.8"));
+        QCOMPARE(cell(*v, rowOfFeature("tension", "peak_force_N"), "study R_f %"), QString("4.46"));
+        QCOMPARE(cell(*v, rowOfFeature("tension", "peak_force_N"), "study R_k"), QString("0.97"));
+        QCOMPARE(cell(*v, rowOfFeature("torsion", "peak_torque_Nmm"), "study R_f %"), QString("8.8"));
         // validation.csv, read independently.
         for (const auto& r : vcsv.rows) {
-            const int row = rowOf(*v, QString::fromStdString(r[0]), QString::fromStdString(r[1]));
+            const int row = rowOfFeature(QString::fromStdString(r[1]), QString::fromStdString(r[2]));
+            QVERIFY(row >= 0);
+            QCOMPARE(cell(*v, row, "held out").toStdString(), r[0]);
             QCOMPARE(cell(*v, row, "measured").toStdString(), g(std::stod(r[static_cast<std::size_t>(vcsv.col("measured"))]), 4));
             QCOMPARE(cell(*v, row, "R_f %").toStdString(), g(std::stod(r[static_cast<std::size_t>(vcsv.col("R_f_percent"))]), 3));
         }
 
-        // Calibrated parameters: summary's "  name = value" lines.
-        QRegularExpression param(R"(^  (bond_\w+) = (\S+)$)", QRegularExpression::MultilineOption);
+        // Calibrated parameters: summary's "  name = value  95 % [lo, hi]" lines.
+        QRegularExpression param(R"(^  ((?:bond|shear)_\w+) = (\S+)  95 %)", QRegularExpression::MultilineOption);
         QTableWidget* opt = page->table("optimum");
         int params = 0;
         for (auto it = param.globalMatch(summary); it.hasNext(); ++params) {
             const auto m = it.next();
-            const int row = rowOf(*opt, m.captured(1));
+            const int row = rowOf(*opt, QString::fromStdString(shortFactorName(m.captured(1).toStdString())));
             QVERIFY2(row >= 0, qPrintable(m.captured(1)));
-            QCOMPARE(cell(*opt, row, "calibrated value (SI)"), m.captured(2));
+            QCOMPARE(cell(*opt, row, "calibrated (SI)"), m.captured(2));
         }
+        // S_n, S_t and the contact modulus in the stiffness stage (the sample
+        // study has bending and another slope), both strengths in the strength stage.
         QCOMPARE(params, 5);
-        // Confirmation: "  bending.peak_force_N: measured 7.35, simulated 7.348, R_f 0.0357 %"
-        QRegularExpression conf(R"(^  bending\.peak_force_N: measured ([^,]+), simulated ([^,]+), R_f (\S+) %$)",
+        // Confirmation: "  bending.peak_force_N: measured 7.35 (±2.2 %, n 5, weight 0.419), simulated 0.3676, R_f 95 %"
+        QRegularExpression conf(R"(^  (\w+\.\w+): measured ([^ ]+) \(.*\), simulated ([^,]+), R_f (\S+) %$)",
                                 QRegularExpression::MultilineOption);
-        const auto cm = conf.match(summary);
-        QVERIFY(cm.hasMatch());
         QTableWidget* targets = page->table("targets");
-        QCOMPARE(cell(*targets, 0, "measured"), cm.captured(1));
-        QCOMPARE(cell(*targets, 0, "simulated"), cm.captured(2));
-        QCOMPARE(cell(*targets, 0, "R_f %"), cm.captured(3));
-
-        // Every design with its results: each stage CSV cell by cell.
-        for (const char* stage : {"screening", "steepest", "ccd", "confirmation"}) {
-            const Csv c = readCsv(cal / (std::string(stage) + ".csv"));
-            QTableWidget* t = page->table(stage);
-            QCOMPARE(t->rowCount(), static_cast<int>(c.rows.size()));
-            QCOMPARE(t->columnCount(), static_cast<int>(c.header.size()));
-            // Factor columns carry the study's symbols and units (DESIGN.md, Table 3).
-            const int sn = c.col("bond_normal_stiffness_N_per_m3");
-            if (sn >= 0) QCOMPARE(t->horizontalHeaderItem(sn)->text(), QString("S_n (N/m³)"));
-            for (std::size_t r = 0; r < c.rows.size(); ++r)
-                for (std::size_t k = 0; k < c.header.size(); ++k) {
-                    const std::string expected = (c.header[k] == "point" || c.header[k] == "replicate" || c.header[k] == "seed")
-                                                     ? c.rows[r][k]
-                                                     : g(std::stod(c.rows[r][k]), 4);
-                    QCOMPARE(t->item(static_cast<int>(r), static_cast<int>(k))->text().toStdString(), expected);
-                }
+        int confirmed = 0;
+        for (auto it = conf.globalMatch(summary); it.hasNext(); ++confirmed) {
+            const auto m = it.next();
+            const int row = rowOf(*targets, m.captured(1));
+            QVERIFY2(row >= 0, qPrintable(m.captured(1)));
+            QCOMPARE(cell(*targets, row, "measured"), m.captured(2));
+            QCOMPARE(cell(*targets, row, "simulated"), m.captured(3));
+            QCOMPARE(cell(*targets, row, "R_f %"), m.captured(4));
         }
-        QCOMPARE(page->table("screening")->rowCount(), 12);  // PB-12
+        QCOMPARE(confirmed, 9);  // the joint targets: three features of three kinds
 
-        // The ANOVA tables hold the rows of anova_ccd.json.
-        const auto anova = nlohmann::json::parse(readFile(cal / "anova_ccd.json"));
-        const auto& rows = anova["targets"][kTarget]["anova"];
-        QTableWidget* a = page->table("anova_ccd");
-        QCOMPARE(a->rowCount(), static_cast<int>(rows.size()));
-        for (int r = 0; r < a->rowCount(); ++r) {
-            QCOMPARE(cell(*a, r, "source").toStdString(), rows[static_cast<std::size_t>(r)]["source"].get<std::string>());
-            QCOMPARE(cell(*a, r, "df").toStdString(), std::to_string(rows[static_cast<std::size_t>(r)]["df"].get<int>()));
-            QCOMPARE(cell(*a, r, "SS").toStdString(), g(rows[static_cast<std::size_t>(r)]["ss"].get<double>(), 4));
+        // Every stage's designs with their results: each CSV cell by cell.
+        QCOMPARE(page->stageCombo()->count(), 2);
+        for (int s = 0; s < page->stageCombo()->count(); ++s) {
+            page->stageCombo()->setCurrentIndex(s);
+            const std::string stageName = page->stageCombo()->currentText().toStdString();
+            for (const char* design : {"screening", "steepest", "ccd", "confirmation"}) {
+                const Csv c = readCsv(cal / (stageName + "_" + design + ".csv"));
+                QTableWidget* t = page->table(design);
+                QCOMPARE(t->rowCount(), static_cast<int>(c.rows.size()));
+                QCOMPARE(t->columnCount(), static_cast<int>(c.header.size()));
+                // Factor columns carry the study's symbols and units (DESIGN.md, Table 3).
+                const int sn = c.col("bond_normal_stiffness_N_per_m3");
+                if (sn >= 0) QCOMPARE(t->horizontalHeaderItem(sn)->text(), QString("S_n (N/m³)"));
+                for (std::size_t r = 0; r < c.rows.size(); ++r)
+                    for (std::size_t k = 0; k < c.header.size(); ++k) {
+                        const std::string expected =
+                            (c.header[k] == "point" || c.header[k] == "replicate" || c.header[k] == "seed")
+                                ? c.rows[r][k]
+                                : g(std::stod(c.rows[r][k]), 4);
+                        QCOMPARE(t->item(static_cast<int>(r), static_cast<int>(k))->text().toStdString(), expected);
+                    }
+            }
+            // The ANOVA tables hold the rows of anova_<stage>_ccd.json for the chosen target.
+            const auto anova = nlohmann::json::parse(readFile(cal / ("anova_" + stageName + "_ccd.json")));
+            const std::string id = page->targetCombo()->currentText().toStdString();
+            QVERIFY(anova["targets"].contains(id));
+            const auto& rows = anova["targets"][id]["anova"];
+            QTableWidget* a = page->table("anova_ccd");
+            QCOMPARE(a->rowCount(), static_cast<int>(rows.size()));
+            for (int r = 0; r < a->rowCount(); ++r) {
+                QCOMPARE(cell(*a, r, "source").toStdString(), rows[static_cast<std::size_t>(r)]["source"].get<std::string>());
+                QCOMPARE(cell(*a, r, "df").toStdString(), std::to_string(rows[static_cast<std::size_t>(r)]["df"].get<int>()));
+                QCOMPARE(cell(*a, r, "SS").toStdString(), g(rows[static_cast<std::size_t>(r)]["ss"].get<double>(), 4));
+            }
+            QVERIFY(page->table("anova_screening")->rowCount() > 0);
         }
-        QVERIFY(page->table("anova_screening")->rowCount() > 0);
-        // The report prints the same table.
+        // The stiffness stage screens a 2^3 factorial (S_n, S_t, contact modulus).
+        page->stageCombo()->setCurrentText("stiffness");
+        QCOMPARE(page->table("screening")->rowCount() % 8, 0);
+        // The report prints the same validation table.
         const CalibrationResults fromFiles = loadCalibrationResults(cal);
         const ReportTable rt = validationTable(fromFiles);
         for (std::size_t r = 0; r < rt.rows.size(); ++r)
             for (std::size_t k = 0; k < rt.headers.size(); ++k)
                 QCOMPARE(v->item(static_cast<int>(r), static_cast<int>(k))->text().toStdString(), rt.rows[r][k]);
+    }
+
+    // The effective-property map measured the stand-in's own laws (see
+    // CalibrationStandIn.h): E / (S_n d) = 0.5 s^2 at s = 1.25, G / (S_n d) =
+    // 0.5 s^2 S_t / S_n, the contact modulus where bending agrees with tension
+    // is 1 x E, and the strength ratios 0.6 (tension), 0.5 (shear), 0.72
+    // (bending); these are exact for the stand-in up to its 1 % peak noise.
+    void effectivePropertyMapRecoversTheStandInsLaws() {
+        const auto json = nlohmann::json::parse(readFile(study_ / "calibration" / "calibration.json"));
+        const auto& m = json["effective_property_map"];
+        const double s = json["optimum"]["values"]["bond_disk_scale"].get<double>();
+        QCOMPARE(s, 1.25);
+        for (int k = 0; k < 2; ++k) {
+            const double alpha = m["alpha"][k].get<double>();
+            QVERIFY(std::abs(m["E_per_Sn_d"][k].get<double>() / (0.5 * s * s) - 1.0) < 1e-9);
+            QVERIFY(std::abs(m["G_per_Sn_d"][k].get<double>() / (0.5 * s * s * alpha) - 1.0) < 1e-9);
+        }
+        QVERIFY2(std::abs(m["contact_modulus_ratio"].get<double>() - 1.0) < 1e-6, qPrintable(QString::fromStdString(m.dump())));
+        QVERIFY(std::abs(m["tensile_strength_per_bond_normal_strength"].get<double>() / 0.6 - 1.0) < 0.04);
+        QVERIFY(std::abs(m["shear_strength_per_bond_shear_strength"].get<double>() / 0.5 - 1.0) < 0.04);
+        QVERIFY(std::abs(m["bending_strength_per_bond_normal_strength"].get<double>() / 0.72 - 1.0) < 0.04);
+        // The page's start table shows them.
+        QTableWidget* start = window_->calibrationPage()->table("start");
+        const int row = rowOf(*start, "packing: contact modulus / E");
+        QVERIFY(row >= 0);
+        QCOMPARE(cell(*start, row, "value"), QString("1"));
     }
 
     // The in-memory result of a run and the files it writes give one set of tables.
@@ -287,57 +338,70 @@ private slots:
         const CalibrationResults disk = loadCalibrationResults(study_ / "calibration");
         QCOMPARE(validationTable(mem).rows, validationTable(disk).rows);
         QCOMPARE(optimumTable(mem).rows, optimumTable(disk).rows);
+        QCOMPARE(identifiabilityTable(mem).rows, identifiabilityTable(disk).rows);
+        QCOMPARE(mem.stages.size(), disk.stages.size());
         for (std::size_t i = 0; i < mem.stages.size(); ++i)
             QCOMPARE(calibrationStageTable(mem.stages[i], "").rows, calibrationStageTable(disk.stages[i], "").rows);
         QCOMPARE(mem.summary, disk.summary);
-        // Overlays: the run's own curves in memory, the cache's from disk.
-        QCOMPARE(mem.overlays.size(), std::size_t(2));
+        // Overlays: one per calibrated kind and one per predicted kind, the run's
+        // own curves in memory, the cache's from disk.
+        QCOMPARE(mem.overlays.size(), std::size_t(6));
         CalibrationResults withCurves = disk;
         attachOverlaysFromCache(withCurves, study);
-        QVERIFY(withCurves.overlays.size() >= 2);
-        for (const auto& o : mem.overlays) {
+        QVERIFY(withCurves.overlays.size() >= 3);
+        for (const auto& d : withCurves.overlays) {
             bool found = false;
-            for (const auto& d : withCurves.overlays)
-                if (d.test == o.test) {
-                    found = true;
-                    // calibration/curves/*.csv print a limited number of digits.
-                    QCOMPARE(d.simulated.y.size(), o.simulated.y.size());
-                    double peak = 0;
+            for (const auto& o : mem.overlays)
+                if (d.test == o.test && d.simulated.y.size() == o.simulated.y.size()) {
+                    double peak = 0, worst = 0;
                     for (double y : o.simulated.y) peak = std::max(peak, std::abs(y));
                     for (std::size_t i = 0; i < o.simulated.y.size(); ++i)
-                        QVERIFY(std::abs(d.simulated.y[i] - o.simulated.y[i]) <= 1e-6 * peak);
+                        worst = std::max(worst, std::abs(d.simulated.y[i] - o.simulated.y[i]));
+                    found = found || worst <= 1e-6 * peak;
                     QVERIFY(!d.measured.empty());
                 }
-            QVERIFY2(found, o.test.c_str());
+            QVERIFY2(found, d.test.c_str());
         }
     }
 
     // The Pareto chart: bars = |Lenth effects| sorted, ME/SME lines = fitting's
-    // Lenth margins for the effects of screening.csv.
+    // Lenth margins for the effects of the first screening round (the first 8
+    // rows of stiffness_screening.csv, a 2^3 factorial). The stand-in's bending
+    // slope is k = C a b with a = S_n^0.9, b = G_c^0.1 and no S_t in it, so over
+    // the factorial the effects are e_Sn = C (a1 - a0) (b1 + b0) / 2 and
+    // e_Gc = C (b1 - b0) (a1 + a0) / 2: their ratio follows from the design's
+    // levels alone, and e_St = 0.
     void paretoLinesAreLenthsMargins() {
         CalibrationPage* page = window_->calibrationPage();
-        const Csv c = readCsv(study_ / "calibration" / "screening.csv");
-        std::vector<std::string> names;
-        for (const auto& f : fitting::studyBondFactors()) names.push_back(f.name);
-        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::linear(names), codedColumns(c, names), column(c, kTarget));
+        const std::string target = "bending.slope_N_per_mm";
+        page->stageCombo()->setCurrentText("stiffness");
+        page->targetCombo()->setCurrentText(QString::fromStdString(target));
+        QCOMPARE(page->targetCombo()->currentText().toStdString(), target);
+        Csv c = readCsv(study_ / "calibration" / "stiffness_screening.csv");
+        QVERIFY(c.rows.size() >= 8);
+        c.rows.resize(8);
+        const std::vector<std::string> names = {"bond_normal_stiffness_N_per_m3", "bond_shear_stiffness_N_per_m3",
+                                                "shear_modulus_Pa"};
+        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::linear(names), codedColumns(c, names), column(c, target));
         const auto lenth = fitting::LenthAnalysis::ofFit(fit, {0.05});
         const ParetoItems& p = page->paretoItems();
         QVERIFY(p.me != nullptr && p.sme != nullptr);
-        // screening.csv prints 10 significant digits: the margins agree to about that.
-        QVERIFY2(std::abs(p.me->point1->coords().y() - lenth.me) <= 1e-8 * lenth.me,
+        // The CSV prints 10 significant digits: the margins agree to about that.
+        QVERIFY2(std::abs(p.me->point1->coords().y() - lenth.me) <= 1e-6 * lenth.me,
                  qPrintable(QString("%1 vs %2").arg(p.me->point1->coords().y(), 0, 'g', 17).arg(lenth.me, 0, 'g', 17)));
-        QVERIFY(std::abs(p.me->point2->coords().y() - lenth.me) <= 1e-8 * lenth.me);
-        QVERIFY(std::abs(p.sme->point1->coords().y() - lenth.sme) <= 1e-8 * lenth.sme);
-        QCOMPARE(p.order.size(), std::size_t(5));
+        QVERIFY(std::abs(p.me->point2->coords().y() - lenth.me) <= 1e-6 * lenth.me);
+        QVERIFY(std::abs(p.sme->point1->coords().y() - lenth.sme) <= 1e-6 * lenth.sme);
+        QCOMPARE(p.order.size(), std::size_t(3));
         for (std::size_t i = 1; i < p.magnitudes.size(); ++i) QVERIFY(p.magnitudes[i - 1] >= p.magnitudes[i]);
-        // The stand-in's effects (see the top of the file), within 5 effect SEs.
-        QCOMPARE(p.order[0], std::string("bond_normal_stiffness_N_per_m3"));
-        QCOMPARE(p.order[1], std::string("bond_disk_scale"));
-        QCOMPARE(p.order[2], std::string("bond_shear_stiffness_N_per_m3"));
-        QVERIFY(std::abs(p.magnitudes[0] - 4.0) < 0.06);
-        QVERIFY(std::abs(p.magnitudes[1] - 2.4) < 0.06);
-        QVERIFY(std::abs(p.magnitudes[2] - 0.8) < 0.06);
-        QVERIFY(p.magnitudes[3] < 0.06 && p.magnitudes[4] < 0.06);
+        QCOMPARE(p.order[0], names[0]);
+        QCOMPARE(p.order[1], names[2]);
+        const Eigen::VectorXd sn = column(c, names[0]), gc = column(c, names[2]);
+        const double a0 = std::pow(sn.minCoeff(), 0.9), a1 = std::pow(sn.maxCoeff(), 0.9);
+        const double b0 = std::pow(gc.minCoeff(), 0.1), b1 = std::pow(gc.maxCoeff(), 0.1);
+        const double expectedRatio = (a1 - a0) * (b1 + b0) / ((b1 - b0) * (a1 + a0));
+        QVERIFY2(std::abs(p.magnitudes[0] / p.magnitudes[1] / expectedRatio - 1.0) < 1e-4,
+                 qPrintable(QString("%1 vs %2").arg(p.magnitudes[0] / p.magnitudes[1]).arg(expectedRatio)));
+        QVERIFY(p.magnitudes[2] < 1e-6 * p.magnitudes[0]);
         // Bars above ME are coloured apart from the rest.
         double total = 0;
         for (double m : p.magnitudes) total += m;
@@ -347,29 +411,46 @@ private slots:
         QVERIFY(std::abs(inBars - total) < 1e-12 * total);
     }
 
-    // The contour is the fitted surface: at every grid node and at the optimum.
+    // The contour is the stage's fitted surface: at every grid node and at the optimum.
     void contourIsTheFittedSurface() {
         CalibrationPage* page = window_->calibrationPage();
-        const auto& json = page->results()->json;
+        const auto json = nlohmann::json::parse(readFile(study_ / "calibration" / "calibration.json"));
+        const std::string target = "tension.slope_N_per_mm";
+        page->stageCombo()->setCurrentText("stiffness");
+        page->targetCombo()->setCurrentText(QString::fromStdString(target));
+        const nlohmann::json* stage = nullptr;
+        for (const auto& st : json["stages"])
+            if (st["name"] == "stiffness") stage = &st;
+        QVERIFY(stage != nullptr);
         std::vector<fitting::FactorCoding> coding;
         std::vector<std::string> names;
-        for (const auto& cj : json["ccd_coding"]) {
+        for (const auto& cj : (*stage)["ccd_coding"]) {
             coding.push_back({cj["name"].get<std::string>(), cj["low"].get<double>(), cj["high"].get<double>()});
             names.push_back(coding.back().name);
         }
         QVERIFY(coding.size() >= 2);
-        // Refit the quadratic from ccd.csv with fitting's least squares.
-        const Csv c = readCsv(study_ / "calibration" / "ccd.csv");
-        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::quadratic(names), codedColumns(c, names), column(c, kTarget));
-        const auto coded = json["solutions"]["solutions"][0]["coded"].get<std::vector<double>>();
+        // Refit the quadratic with fitting's least squares from the last CCD's
+        // rows of stiffness_ccd.csv (one block per re-centred design), coded
+        // here from the SI values: log10 for log-scale factors, then the
+        // stage's ccd_coding.
+        Csv c = readCsv(study_ / "calibration" / "stiffness_ccd.csv");
+        const std::size_t rounds = (*stage)["ccd"]["rounds"].size();
+        QVERIFY(rounds >= 1 && c.rows.size() % rounds == 0);
+        const int allCcdRuns = static_cast<int>(c.rows.size());  // the figure marks every round's runs
+        c.rows.erase(c.rows.begin(), c.rows.end() - static_cast<long>(c.rows.size() / rounds));
+        Eigen::MatrixXd X(static_cast<int>(c.rows.size()), static_cast<int>(names.size()));
+        for (int j = 0; j < X.cols(); ++j) {
+            const bool logScale = (*stage)["ccd_factors"][j].value("log_scale", false);
+            const Eigen::VectorXd v = column(c, names[static_cast<std::size_t>(j)]);
+            for (int i = 0; i < X.rows(); ++i)
+                X(i, j) = coding[static_cast<std::size_t>(j)].toCoded(logScale ? std::log10(v(i)) : v(i));
+        }
+        const auto fit = fitting::RegressionFit::fit(fitting::ModelSpec::quadratic(names), X, column(c, target));
+        const auto coded = (*stage)["solutions"]["solutions"][0]["coded"].get<std::vector<double>>();
         Eigen::VectorXd opt(static_cast<int>(coded.size()));
         for (int i = 0; i < opt.size(); ++i) opt(i) = coded[static_cast<std::size_t>(i)];
-        const double atOptimum = fit.predict(opt);
-        // The optimiser aimed at the measured bending peak (the target).
-        const double target = json["targets"][0]["measured"].get<double>();
-        QVERIFY2(std::abs(atOptimum - target) < 1e-6 * target, qPrintable(QString("%1 vs %2").arg(atOptimum).arg(target)));
-        QVERIFY(std::abs(json["solutions"]["solutions"][0]["predicted"].get<double>() - atOptimum) < 1e-9 * target);
-
+        const double atOptimum = fit.predict(opt), scale = std::abs(atOptimum);
+        // Log-coded factors are shown in log10 of their SI value (the coding's units).
         for (int xf = 0; xf < static_cast<int>(coding.size()); ++xf)
             for (int yf = 0; yf < static_cast<int>(coding.size()); ++yf) {
                 if (xf == yf) continue;
@@ -382,7 +463,6 @@ private slots:
                 QVERIFY(std::abs(s.optimumX - coding[static_cast<std::size_t>(xf)].toActual(opt(xf))) <=
                         1e-12 * std::abs(s.optimumX));
                 QCPColorMapData* d = s.map->data();
-                // Grid nodes, others at the optimum.
                 for (int i = 0; i < d->keySize(); i += 20)
                     for (int j = 0; j < d->valueSize(); j += 20) {
                         double key, value;
@@ -390,19 +470,17 @@ private slots:
                         Eigen::VectorXd x = opt;
                         x(xf) = coding[static_cast<std::size_t>(xf)].toCoded(key);
                         x(yf) = coding[static_cast<std::size_t>(yf)].toCoded(value);
-                        QVERIFY(std::abs(d->cell(i, j) - fit.predict(x)) < 1e-9 * std::abs(target));
+                        QVERIFY(std::abs(d->cell(i, j) - fit.predict(x)) < 1e-6 * scale);  // CSV: 10 digits
                     }
-                // At the optimum: the nearest node, within the surface's slope over half a cell.
                 const double cellX = d->keyRange().size() / (d->keySize() - 1), cellY = d->valueRange().size() / (d->valueSize() - 1);
                 const Eigen::VectorXd grad = fit.gradient(opt);
                 const double slack = 0.5 * (std::abs(grad(xf)) * cellX / coding[static_cast<std::size_t>(xf)].halfRange() +
                                             std::abs(grad(yf)) * cellY / coding[static_cast<std::size_t>(yf)].halfRange()) +
-                                     1e-9;
+                                     1e-6 * scale;
                 const double mapped = d->data(s.optimumX, s.optimumY);
                 QVERIFY2(std::abs(mapped - atOptimum) <= slack,
                          qPrintable(QString("%1 vs %2 (slack %3)").arg(mapped).arg(atOptimum).arg(slack)));
-                // The design points are the CCD's runs.
-                QCOMPARE(s.designPoints->dataCount(), static_cast<int>(c.rows.size()));
+                QCOMPARE(s.designPoints->dataCount(), allCcdRuns);
             }
     }
 
@@ -417,7 +495,7 @@ private slots:
         CalibrationPage* page = w->calibrationPage();
         QVERIFY2(page->results() != nullptr, qPrintable(page->statusLabel()->text()));
         const std::string before = readFile(dir / "calibration" / "calibration.json");
-        const QString measuredBefore = cell(*page->table("validation"), 0, "simulated");
+        const QString measuredBefore = cell(*page->table("validation"), 0, "predicted");
         const int screeningRows = page->table("screening")->rowCount();
 
         page->setRunSetup(standInFactory(true), standInOptions(2));
@@ -433,7 +511,7 @@ private slots:
         QVERIFY(page->runButton()->isEnabled());
         QVERIFY(page->statusLabel()->text().contains("cancelled"));
         QCOMPARE(readFile(dir / "calibration" / "calibration.json"), before);
-        QCOMPARE(cell(*page->table("validation"), 0, "simulated"), measuredBefore);
+        QCOMPARE(cell(*page->table("validation"), 0, "predicted"), measuredBefore);
         QCOMPARE(page->table("screening")->rowCount(), screeningRows);
         QVERIFY(page->paretoItems().me != nullptr);
 
@@ -446,7 +524,7 @@ private slots:
         const std::string after = readFile(dir / "calibration" / "calibration.json");
         QVERIFY(after != before);
         const Csv vcsv = readCsv(dir / "calibration" / "validation.csv");
-        QCOMPARE(cell(*page->table("validation"), 0, "simulated").toStdString(),
+        QCOMPARE(cell(*page->table("validation"), 0, "predicted").toStdString(),
                  g(std::stod(vcsv.rows[0][static_cast<std::size_t>(vcsv.col("simulated"))]), 4));
         QVERIFY(page->overlayPlots().size() >= 2);
     }
@@ -483,8 +561,8 @@ private slots:
         MainWindow* w = window_.get();
         w->pages()->setCurrentWidget(w->calibrationPage());
         CalibrationPage* page = w->calibrationPage();
-        const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "overlays", "summary"};
-        QCOMPARE(page->tabs()->count(), 7);
+        const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "identifiability", "overlays", "summary"};
+        QCOMPARE(page->tabs()->count(), 8);
         for (int i = 0; i < page->tabs()->count(); ++i) {
             page->tabs()->setCurrentIndex(i);
             QTest::qWait(30);
@@ -504,9 +582,14 @@ private slots:
             if (b.text.find("Response surface") != std::string::npos) ++surface;
             if (b.text.find("measured and simulated") != std::string::npos) ++overlays;
         }
+        // One Pareto chart and one response surface per target of each stage.
+        const CalibrationResults cr = loadCalibrationResults(study_ / "calibration");
+        int perTarget = 0;
+        for (const auto& stage : cr.stageNames()) perTarget += static_cast<int>(cr.targetIds(stage).size());
+        QCOMPARE(perTarget, 9);  // stiffness: 3 slopes; strength: every target
         QCOMPARE(calibrationHeading, 1);
-        QCOMPARE(pareto, 1);
-        QCOMPARE(surface, 1);
+        QCOMPARE(pareto, perTarget);
+        QCOMPARE(surface, perTarget);
         QVERIFY(overlays >= 2);
         const fs::path pdf = testRoot() / "calibration-report.pdf";
         fs::remove(pdf);

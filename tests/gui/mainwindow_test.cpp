@@ -399,8 +399,10 @@ private slots:
             QVERIFY(w->grab().save(file));
             QVERIFY(QImage(file).width() >= 1000);
         }
-        QVERIFY(w->calibrationPage()->screeningTable()->rowCount() == 12);  // PB-12
-        QVERIFY(w->calibrationPage()->ccdTable()->rowCount() == 20);        // 8 + 6 + 6
+        // Before a calibration: the stiffness stage's planned designs over S_n, S_t
+        // and the contact modulus, a 2^3 factorial and a CCD of 8 + 6 axial + 6 centre.
+        QVERIFY(w->calibrationPage()->screeningTable()->rowCount() == 8);
+        QVERIFY(w->calibrationPage()->ccdTable()->rowCount() == 20);
     }
 };
 

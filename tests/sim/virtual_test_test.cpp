@@ -114,15 +114,20 @@ TEST(VirtualTests, TensionStiffnessScalesWithRadiusSquared) {
     const DemRunReport b = runSmall(TestKind::Tension, 3e-3, 20e-3, 500.0, 1, "sc", 0.1e-3);
     ASSERT_TRUE(a.test.quasiStatic && b.test.quasiStatic);
     const double ratio = b.test.features.at("slope_N_per_mm") / a.test.features.at("slope_N_per_mm");
-    // Same lattice: the ratio follows the number of bonded chains in the section, i.e.
-    // the section area of the clipped lattice, which approaches (4/2)^2 = 4.
-    EXPECT_NEAR(ratio / 4.0, 1.0, 0.15);
+    // Same simple-cubic lattice and length: the bar is parallel bonded chains, so the
+    // stiffness ratio is the ratio of chain counts, i.e. of particle counts. The
+    // equal-moment packing clips each section to match J/A, not A, so at 3 and 6
+    // particles across the chain ratio is near, not at, the continuum (3/1.5)^2 = 4.
+    const double chains = double(b.info.particles) / a.info.particles;
+    EXPECT_NEAR(ratio / chains, 1.0, 0.05);
+    EXPECT_NEAR(chains / 4.0, 1.0, 0.25);
 }
 
 TEST(VirtualTests, TorsionStiffnessScalesWithRadiusToTheFourth) {
-    // 0.02 rad at 360 deg/min is 0.19 s in the lab; speed-up 50 loads in 4 ms.
-    const DemRunReport a = runSmall(TestKind::Torsion, 2e-3, 20e-3, 50.0, 1, "sc", 0.02);
-    const DemRunReport b = runSmall(TestKind::Torsion, 3e-3, 20e-3, 50.0, 1, "sc", 0.02);
+    // 0.02 rad at 360 deg/min is 0.19 s in the lab; speed-up 25 loads in 8 ms, about
+    // 15 periods of the first torsion mode.
+    const DemRunReport a = runSmall(TestKind::Torsion, 2e-3, 20e-3, 25.0, 1, "sc", 0.02);
+    const DemRunReport b = runSmall(TestKind::Torsion, 3e-3, 20e-3, 25.0, 1, "sc", 0.02);
     ASSERT_TRUE(a.test.quasiStatic && b.test.quasiStatic);
     const double ratio = b.test.features.at("slope_Nmm_per_rad") / a.test.features.at("slope_Nmm_per_rad");
     EXPECT_NEAR(ratio / std::pow(1.5, 4), 1.0, 0.2);

@@ -231,6 +231,10 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
         mp.preset = options.preset;
         mp.particleDiameter_m = c.particleDiameter_m;
         mp.unitRadius_m = rRef;
+        // The surface strain at the end of the lab's linear bending range.
+        for (const auto& t : targets)
+            if (t.request.protocol.kind == TestKind::Bending && t.linearEnd > 0 && t.request.protocol.span_m > 0)
+                mp.bendingStrain = 12.0 * t.request.specimen.radius_m * t.linearEnd / std::pow(t.request.protocol.span_m, 2);
         r.map = fitting::measureEffectiveProperties(pool, c.names, mp, fb);
         c.map = &r.map;
     }
