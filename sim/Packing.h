@@ -29,6 +29,14 @@ struct PackingOptions {
     double maxSpheres = kDefaultMaxSpheres;
     static constexpr double kDefaultMaxSpheres = 4e6;
     static constexpr double kBytesPerSphere = 1000.0;
+    // Lattices: instead of insetFraction, the inset (from -0.5 to +1.5 radii)
+    // whose kept centres have the section's own polar second moment per area,
+    // mean(y^2 + z^2) = J / A. A few spheres across, centres kept 0.5 radii
+    // inside a circle sit nearer the axis than its area does (mean r^2 of a
+    // 3.5-across packing 27 % short), so the model's bending and torsion were
+    // softer than its tension predicts by that much: a discretisation error,
+    // not physics. Matching J / A removes most of it.
+    bool matchSecondMoment = true;
 };
 
 // Spheres the packing would hold: solid fraction (hcp 0.74, sc 0.52, random
