@@ -185,7 +185,15 @@ double estimatedSphereCount(const SectionShape& section, double length_m, const 
                             : o.kind == PackingKind::SimpleCubic         ? std::numbers::pi / 6.0
                                                                          : 0.5;
     const double sphere = std::numbers::pi / 6.0 * o.diameter_m * o.diameter_m * o.diameter_m;
-    return fraction * section.area() * length_m / sphere;
+    // The equal-moment lattice may keep centres up to half a radius outside
+    // the outline (an inset of -0.5 radii): grow the equal-area circle by that
+    // much, so the estimate stays an upper bound.
+    double grow = 1.0;
+    if (o.kind != PackingKind::RandomDense && o.matchSecondMoment && section.area() > 0.0) {
+        const double reach = std::sqrt(section.area() / std::numbers::pi);
+        grow = std::pow(1.0 + 0.25 * o.diameter_m / reach, 2);
+    }
+    return fraction * section.area() * grow * length_m / sphere;
 }
 
 namespace {

@@ -62,7 +62,9 @@ intact() {
 
 sim=(simulate --test bending --preset study-calibrated)
 run sim-resolution 1 "would need" -- "${sim[@]}" --resolution-mm 1e-3
-run sim-radius 1 "would need" -- "${sim[@]}" --radius-mm 1e6
+# The preset sizes the spheres by the section (so many across): a 1 km radius
+# needs no more spheres, but is far longer than the 70 mm specimen.
+run sim-radius 1 "longer than two particle diameters" -- "${sim[@]}" --radius-mm 1e6
 run sim-length 1 "would need" -- "${sim[@]}" --length-mm 1e9
 run sim-negative-radius 2 "radius-mm" -- "${sim[@]}" --radius-mm -3
 run sim-nan-end 2 "\-\-end" -- "${sim[@]}" --end nan

@@ -3,7 +3,8 @@
 // 1 GB every 12 s, or spun). The estimate is checked against counted lattices:
 // an hcp packing fills π/√18 ≈ 0.7405 of the volume, a simple cubic one π/6
 // (Conway & Sloane, Sphere Packings, Lattices and Groups, ch. 1), less a
-// boundary layer the inset leaves empty.
+// boundary layer the inset leaves empty (or, for the equal-moment lattice, the
+// half radius outside the outline it may keep).
 #include <gtest/gtest.h>
 
 #include <string>
