@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/cli/DesignFileOptions.h"  // splitList
 #include "app/cli/OptionChecks.h"
 #include "app/cli/UsageError.h"
 #include "app/workflow/calibration/CalibrationWorkflow.h"
@@ -34,15 +35,6 @@ struct CalibrateOptions {
     bool noIdentifiability = false;
     bool json = false;
 };
-
-std::vector<std::string> splitList(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ','))
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
 
 void run(const CalibrateOptions& o, CliContext& ctx) {
     CalibrationWorkflowOptions w;

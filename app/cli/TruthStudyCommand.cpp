@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/cli/DesignFileOptions.h"  // splitList
 #include "app/workflow/sample/ContinuumTruthStudy.h"
 #include "core/Error.h"
 
@@ -20,15 +21,6 @@ struct TruthStudyCliOptions {
     std::string groups = "I,II,III";
     bool overwrite = false;
 };
-
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ','))
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
 
 }  // namespace
 
@@ -61,9 +53,9 @@ void addTruthStudyCommand(CLI::App& app, CliContext& ctx) {
         if (!o->overwrite && fs::is_directory(o->out, ec) && !fs::is_empty(o->out, ec))
             throw Error("folder is not empty; pass --overwrite", o->out.string());
         ContinuumTruthParameters p = o->parameters;
-        p.moistureGroups = split(o->groups);
+        p.moistureGroups = splitList(o->groups);
         p.tensionPerGroup = p.bendingPerGroup = p.torsionPerGroupAndDirection = 0;
-        for (const auto& k : split(o->kinds)) {
+        for (const auto& k : splitList(o->kinds)) {
             const TestKind kind = parseTestKind(k);
             (kind == TestKind::Tension ? p.tensionPerGroup : kind == TestKind::Bending ? p.bendingPerGroup
                                                                                        : p.torsionPerGroupAndDirection) = o->perGroup;
