@@ -20,6 +20,8 @@ StudyDocument::StudyDocument(JobManager& jobs, QObject* parent) : QObject(parent
     autosave_.start(60000);
 }
 
+StudyDocument::~StudyDocument() { QObject::disconnect(&undo_, nullptr, this, nullptr); }
+
 fs::path StudyDocument::autosavePath(const fs::path& folder) { return folder / ".petiolab-autosave.json"; }
 
 bool StudyDocument::hasRecovery(const fs::path& folder) { return fs::exists(autosavePath(folder)); }

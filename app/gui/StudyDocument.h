@@ -26,6 +26,9 @@ class StudyDocument : public QObject {
     Q_OBJECT
 public:
     explicit StudyDocument(JobManager& jobs, QObject* parent = nullptr);
+    // Disconnects the undo stack first: destroying it emits cleanChanged, which
+    // must not reach this half-destroyed document or a window being destroyed.
+    ~StudyDocument() override;
 
     bool isOpen() const { return open_; }
     const Study& study() const { return study_; }

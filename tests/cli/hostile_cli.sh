@@ -33,7 +33,9 @@ run() {
   if [[ $code -eq 124 ]]; then problem="timed out after ${seconds} s"
   elif [[ $code -ne $expected ]]; then problem="exit $code, expected $expected"
   elif [[ $expected -ne 0 ]] && ! grep -q '^petiolab: error: ' "$name.err"; then problem="no 'petiolab: error:' line"
-  elif ! cat "$name.out" "$name.err" | grep -q -- "$pattern"; then problem="the output lacks '$pattern'"
+  # grep the files themselves: `cat | grep -q` under pipefail fails at random
+  # when grep stops reading early and cat gets SIGPIPE.
+  elif ! grep -q -- "$pattern" "$name.out" "$name.err"; then problem="the output lacks '$pattern'"
   elif grep -qE 'bad_alloc|Assertion|json.exception|terminate called' "$name.err"; then problem="raw internal error text"
   elif [[ $(cat "$name.out" "$name.err" | wc -L) -gt 1200 ]]; then problem="an output line longer than 1200 characters"
   fi
