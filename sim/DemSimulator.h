@@ -36,7 +36,7 @@ public:
     DemRunReport lastReport() const;
 
 private:
-    const DemRunSettings defaults_;
+    const DemRunSettings defaults_{};  // value-initialised: clang deletes a defaulted constructor otherwise
     mutable std::mutex lastMutex_;
     DemRunReport last_;
 };
