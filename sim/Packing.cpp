@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::sim {
 
@@ -197,12 +198,7 @@ double estimatedSphereCount(const SectionShape& section, double length_m, const 
 }
 
 namespace {
-std::string roughly(double v) {
-    std::ostringstream s;
-    s.precision(2);
-    s << v;
-    return s.str();
-}
+std::string roughly(double v) { return significantDigits(v, 2); }
 
 std::string bytes(double b) {
     const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};

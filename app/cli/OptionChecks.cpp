@@ -7,17 +7,13 @@
 #include <sstream>
 
 #include "core/Excerpt.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::app::checks {
 
 namespace {
 
-std::string show(double v) {
-    std::ostringstream s;
-    s.precision(12);
-    s << v;
-    return s.str();
-}
+std::string show(double v) { return significantDigits(v, 12); }
 
 // One validator from a predicate on the parsed number and its description
 // ("a number > 0"), used both in the error and in --help.

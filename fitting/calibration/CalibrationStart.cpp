@@ -1,20 +1,13 @@
 #include "fitting/calibration/CalibrationStart.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::fitting {
 
 namespace {
-
-std::string fmt(double v) {
-    std::ostringstream os;
-    os.precision(3);
-    os << v;
-    return os.str();
-}
 
 const MeasuredMechanics* find(const std::vector<MeasuredMechanics>& tests, TestKind kind) {
     for (const auto& t : tests)
@@ -64,7 +57,7 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     }
     if (Et && Eb) {
         s.youngs_Pa = combine(*Et, rt, *Eb, rb);
-        s.sources["E"] = "tension (" + fmt(*Et * 1e-6) + " MPa) and bending (" + fmt(*Eb * 1e-6) + " MPa)";
+        s.sources["E"] = "tension (" + significantDigits(*Et * 1e-6) + " MPa) and bending (" + significantDigits(*Eb * 1e-6) + " MPa)";
     } else if (Et || Eb) {
         s.youngs_Pa = Et ? *Et : *Eb;
         s.sources["E"] = Et ? "tension" : "bending";
@@ -75,10 +68,10 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     }
     if (s.youngs_Pa > 0 && !G) {
         s.shear_Pa = s.youngs_Pa / (2.0 * (1.0 + nu));
-        s.sources["G"] = "assumed E / 2(1 + nu), nu = " + fmt(nu) + " (no torsion slope)";
+        s.sources["G"] = "assumed E / 2(1 + nu), nu = " + significantDigits(nu) + " (no torsion slope)";
     } else if (!(s.youngs_Pa > 0) && G) {
         s.youngs_Pa = 2.0 * (1.0 + nu) * *G;
-        s.sources["E"] = "assumed 2(1 + nu) G, nu = " + fmt(nu) + " (no tension or bending slope)";
+        s.sources["E"] = "assumed 2(1 + nu) G, nu = " + significantDigits(nu) + " (no tension or bending slope)";
     }
     const double d = p.particleDiameter_m;
     if (s.youngs_Pa > 0) {
@@ -88,8 +81,8 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
         s.start.values[n.shearStiffness] = alpha * sn;
         if (map.g(alpha) / map.e(alpha) < 0.98 * s.shear_Pa / s.youngs_Pa ||
             map.g(alpha) / map.e(alpha) > 1.02 * s.shear_Pa / s.youngs_Pa)
-            s.notes.push_back("the packing's G/E reaches only " + fmt(map.g(alpha) / map.e(alpha)) + " (measured " +
-                              fmt(s.shear_Pa / s.youngs_Pa) + "): torsion and the axial tests cannot both be matched");
+            s.notes.push_back("the packing's G/E reaches only " + significantDigits(map.g(alpha) / map.e(alpha)) + " (measured " +
+                              significantDigits(s.shear_Pa / s.youngs_Pa) + "): torsion and the axial tests cannot both be matched");
     } else {
         s.notes.push_back("no slope among the tests: the stiffnesses start at the base values");
     }
@@ -114,8 +107,8 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
             s.sources["sigma"] = "tension and bending peaks";
             const double lab = *mor / *sigT, model = map.bendingToTensileStrength();
             if (std::abs(std::log(lab / model)) > std::log(1.15))
-                s.notes.push_back("this packing's bending-to-tensile strength ratio is " + fmt(model) + ", the lab's " +
-                                  fmt(lab) + ": one normal strength cannot match both the tension and the bending peak");
+                s.notes.push_back("this packing's bending-to-tensile strength ratio is " + significantDigits(model) + ", the lab's " +
+                                  significantDigits(lab) + ": one normal strength cannot match both the tension and the bending peak");
         } else if (sigT) {
             sigmaB = *sigT / map.st;
             s.sources["sigma"] = "tension peak";
@@ -156,7 +149,7 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
         s.stiffnessFactors.push_back(around(n.contactShearModulus, s.start.get(n.contactShearModulus),
                                             p.stiffnessRangeFactor * p.stiffnessRangeFactor));
     else
-        s.notes.push_back("the contact modulus is held at " + fmt(map.kappa) +
+        s.notes.push_back("the contact modulus is held at " + significantDigits(map.kappa) +
                           " x E: no bending slope to weigh against another test's");
     for (const char* name : {n.normalStrength.c_str(), n.shearStrength.c_str()})
         s.strengthFactors.push_back(around(name, s.start.get(name), p.strengthRangeFactor));

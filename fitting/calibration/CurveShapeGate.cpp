@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 #include "fitting/curves/CurveSimilarity.h"
 
 namespace petiolab::fitting {
@@ -41,13 +41,6 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string fmt(double v) {
-    std::ostringstream os;
-    os.precision(3);
-    os << v;
-    return os.str();
 }
 
 }  // namespace
@@ -100,10 +93,10 @@ CurveShapeVerdict checkCurveShape(const std::vector<Curve>& measured, const Curv
     v.distance = median(distances);
     const double cover = median(covered);
     std::vector<std::string> why;
-    if (v.rk < p.minCorrelation) why.push_back("R_k " + fmt(v.rk) + " < " + fmt(p.minCorrelation));
+    if (v.rk < p.minCorrelation) why.push_back("R_k " + significantDigits(v.rk) + " < " + significantDigits(p.minCorrelation));
     if (v.distance > p.maxDistance)
-        why.push_back("curve distance " + fmt(100.0 * v.distance) + " % of the peak > " + fmt(100.0 * p.maxDistance) + " %");
-    if (cover < 0.95) why.push_back("the simulated curve stops at " + fmt(100.0 * cover) + " % of the way to the measured peak");
+        why.push_back("curve distance " + significantDigits(100.0 * v.distance) + " % of the peak > " + significantDigits(100.0 * p.maxDistance) + " %");
+    if (cover < 0.95) why.push_back("the simulated curve stops at " + significantDigits(100.0 * cover) + " % of the way to the measured peak");
     for (std::size_t i = 0; i < why.size(); ++i) v.reason += (i ? "; " : "") + why[i];
     v.pass = why.empty();
     return v;

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::fitting {
 
@@ -27,12 +27,6 @@ double feature(const SimulationResult& r, const std::string& name, const std::st
 double diagnostic(const SimulationResult& r, const std::string& name, double fallback) {
     const auto it = r.diagnostics.find(name);
     return it != r.diagnostics.end() && it->second > 0 ? it->second : fallback;
-}
-
-std::string fmtRatio(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
 }
 
 // Log-linear through (a1, y1), (a2, y2), evaluated at a.
@@ -193,8 +187,8 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
         // ends' reactions part by 20-30 % however slowly it is loaded).
         const double kMin = m.kappa1, kMax = m.kappa2;
         if (m.kappa < kMin || m.kappa > kMax) {
-            m.notes.push_back("bending agrees with tension at a contact modulus of " + fmtRatio(m.kappa) +
-                              " x E, outside the usable [" + fmtRatio(kMin) + ", " + fmtRatio(kMax) + "]; clamped");
+            m.notes.push_back("bending agrees with tension at a contact modulus of " + significantDigits(m.kappa) +
+                              " x E, outside the usable [" + significantDigits(kMin) + ", " + significantDigits(kMax) + "]; clamped");
             m.kappa = std::clamp(m.kappa, kMin, kMax);
         }
     }

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 #include <Eigen/SVD>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::fitting {
 
@@ -15,13 +15,6 @@ namespace {
 
 constexpr int kSensitivityStage = 30;
 constexpr double kZ95 = 1.959964;
-
-std::string fmt(double v) {
-    std::ostringstream os;
-    os.precision(3);
-    os << v;
-    return os.str();
-}
 
 std::vector<std::string> testsOf(const std::vector<CalibrationTarget>& targets) {
     std::vector<std::string> tests;
@@ -119,11 +112,11 @@ IdentifiabilityReport analyseSensitivity(const Eigen::MatrixXd& S, const std::ve
                     }
                 }
                 if (partner >= 0 && best > 0.9)
-                    q.note += "; only its combination with " + p.parameters[partner] + " is (correlation " + fmt(best) +
+                    q.note += "; only its combination with " + p.parameters[partner] + " is (correlation " + significantDigits(best) +
                               ")";
                 q.note += candidates.empty() ? "" : "; no other test kind would determine it either";
             }
-            q.note += "; 95 % interval [" + fmt(q.ciLow) + ", " + fmt(q.ciHigh) + "]";
+            q.note += "; 95 % interval [" + significantDigits(q.ciLow) + ", " + significantDigits(q.ciHigh) + "]";
         }
         r.parameters.push_back(q);
     }
@@ -145,13 +138,13 @@ IdentifiabilityReport analyseSensitivity(const Eigen::MatrixXd& S, const std::ve
             }
         }
         q.determined = false;
-        q.note = q.name + ": held at " + fmt(q.value);
+        q.note = q.name + ": held at " + significantDigits(q.value);
         if (col.norm() < 1e-9) q.note += "; the targets do not respond to it";
         else if (partner >= 0 && best > 0.95)
             q.note += "; the targets cannot tell it from " + p.parameters[partner] + " (their effects are " +
-                      fmt(100.0 * best) + " % parallel), so it is not calibrated";
+                      significantDigits(100.0 * best) + " % parallel), so it is not calibrated";
         else if (partner >= 0)
-            q.note += "; its effect differs from every calibrated parameter's (at most " + fmt(100.0 * best) +
+            q.note += "; its effect differs from every calibrated parameter's (at most " + significantDigits(100.0 * best) +
                       " % parallel, to " + p.parameters[partner] + "): the targets could calibrate it too";
         r.parameters.push_back(q);
     }
@@ -168,7 +161,7 @@ IdentifiabilityReport identifiability(RunPool& pool, const ParameterSet& optimum
     columns.insert(columns.end(), p.held.begin(), p.held.end());
     for (const auto& name : columns) {
         const double v = optimum.get(name);
-        if (!(v > 0.0)) throw Error("identifiability: parameter " + name + " must be positive (it is " + fmt(v) + ")");
+        if (!(v > 0.0)) throw Error("identifiability: parameter " + name + " must be positive (it is " + significantDigits(v) + ")");
         points.push_back({{name, v * std::exp(p.logStep)}});
     }
     feedback.message("identifiability: " + std::to_string(columns.size()) + " parameters x " +

@@ -8,17 +8,15 @@
 
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 
+#include "core/SignificantDigits.h"
+
 namespace petiolab::app {
 
 namespace {
 
 using nlohmann::json;
 
-std::string fmt(double v, int digits = 4) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << v;
-    return os.str();
-}
+std::string fmt(double v, int digits = 4) { return significantDigits(v, digits); }
 
 const fitting::ParameterIdentifiability* identOf(const CalibrationWorkflowResult& r, const std::string& name) {
     if (!r.identifiability) return nullptr;
