@@ -5,8 +5,6 @@
 #include <numbers>
 
 #include "core/Error.h"
-#include <cstdlib>
-#include <cstdio>
 
 namespace petiolab::sim {
 
@@ -229,7 +227,6 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     r.features["broken_bonds_shear"] = shear;
     r.features["broken_bond_fraction"] = world_.bonds().empty() ? 0.0 : double(normal + shear) / world_.bonds().size();
 
-    if (getenv("PL_DBG")) for (std::size_t i = 0; i < c.x.size(); i += 25) fprintf(stderr, "t=%.4g x=%.4g y=%.4g p=%.4g\n", r.time_s[i], c.x[i], c.y[i], r.partner[i]);
     // Quasi-static check (QuasiStaticCheck.h) where the features are read.
     const double firstBreak = world_.breakEvents().empty() ? -1.0 : world_.breakEvents().front().time_s;
     const QuasiStaticVerdict qs =

@@ -19,10 +19,10 @@ using namespace petiolab::fitting;
 
 namespace {
 
-// The coarse preset's loading time (27 ms) is sized for a 70 mm petiole; this
-// 30 mm bar's lowest bending mode is about 5x faster, so a 4x shorter loading
-// stays quasi-static (the runs' own check would warn otherwise) and keeps the
-// test to about 30 runs x 0.2 s.
+// A fixed speed-up instead of the preset's natural periods: one loading time
+// for every run keeps the test to about 30 runs x 0.2 s, and this 30 mm bar's
+// lowest bending mode is fast enough for it to stay quasi-static (the runs'
+// own check would warn otherwise; a fixed speed-up is never rerun).
 sim::DemRunSettings fastSettings() {
     sim::DemRunSettings s;
     s.speedup = 60.0;
