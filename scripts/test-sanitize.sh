@@ -21,4 +21,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # The solver's OpenMP threads spin less on a busy machine (README).
 export OMP_WAIT_POLICY=passive
 cd "$build"
-ctest --output-on-failure --parallel "$(nproc)" --timeout 1800
+# Not the accuracy label: its calibrations of continuum-truth studies (minutes
+# each at full speed) run the calibration code the other labels already cover,
+# and the DEM's ~20x slow-down under the sanitizers would take them past any
+# timeout.
+ctest --output-on-failure --parallel "$(nproc)" --timeout 1800 --label-exclude accuracy
