@@ -31,6 +31,7 @@ struct SimulationProtocol {
     TwistDirection direction = TwistDirection::None;
     double span_m = 0.050;   // bending span
     double endDisplacement = 0.0;  // stop after this much (m or rad); 0 = protocol default
+    double grip_m = 0.0;     // tension, torsion: length held in each grip; 0 = the simulator's own
 };
 
 struct SimulationRequest {

@@ -55,6 +55,7 @@ json testToJson(const TestRecord& t) {
             j["speed_mm_per_s"] = *t.rateSi * 1e3;
     }
     if (t.span_m) j["span_mm"] = *t.span_m * 1e3;
+    if (t.grip_m) j["grip_mm"] = *t.grip_m * 1e3;
     if (!t.fixture.empty()) j["fixture"] = t.fixture;
     return j;
 }
@@ -74,6 +75,10 @@ TestRecord testFromJson(const JsonReader& r) {
     if (auto v = r.optionalNumber("speed_deg_per_min")) t.rateSi = *v * kDegPerMinToRadPerS;
     if (auto v = r.optionalNumber("speed_mm_per_s")) t.rateSi = *v * 1e-3;
     if (auto v = r.optionalNumber("span_mm")) t.span_m = *v * 1e-3;
+    if (auto v = r.optionalNumber("grip_mm")) {
+        if (!(*v > 0.0)) r.fail("grip_mm", "expected a positive length (mm) held in each grip");
+        t.grip_m = *v * 1e-3;
+    }
     if (r.has("fixture")) {
         const auto& f = r.at("fixture").raw();
         if (!f.is_object()) r.fail("fixture", "expected an object of strings");

@@ -21,6 +21,9 @@ struct TestRecord {
     Curve curve;              // loaded on demand; empty until then
     std::optional<double> rateSi;  // m/s for tension/bending, rad/s for torsion
     std::optional<double> span_m;  // three-point bending span
+    // Tension and torsion: the length held in each grip, so the model clamps
+    // what the lab's grips held and its free length is the lab's.
+    std::optional<double> grip_m;
     std::map<std::string, std::string> fixture;  // free-form fixture data
 };
 

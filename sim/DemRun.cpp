@@ -37,12 +37,14 @@ Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, 
     vo.labRate = protocol.rateSi > 0 ? protocol.rateSi : VirtualTestOptions::defaultLabRate(protocol.kind);
     vo.direction = protocol.direction == TwistDirection::None ? TwistDirection::Left : protocol.direction;
     vo.span_m = protocol.span_m;
+    vo.setLabGrip(protocol.grip_m);
     vo.endDisplacement =
         protocol.endDisplacement > 0 ? protocol.endDisplacement : VirtualTestOptions::defaultEndDisplacement(protocol.kind);
     vo.curvePoints = s.curvePoints;
     if (s.fixtures == "mesh") vo.meshFixtures = true;
     else if (!s.fixtures.empty() && s.fixtures != "analytic")
         throw Error("unknown fixtures '" + s.fixtures + "' (known: analytic, mesh)");
+    if (protocol.kind != TestKind::Bending) vo.checkClamps(geometry.length_m);
     const double freeLength =
         protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLengthFor(geometry.length_m);
     a.period = firstNaturalPeriod(*a.model.world, a.model.info, protocol.kind, freeLength);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 
 namespace petiolab::sim {
 
@@ -50,12 +51,18 @@ void VirtualTest::setLoadingSpeed(double speed) {
     }
 }
 
+void VirtualTestOptions::checkClamps(double length_m) const {
+    const double c = clampLengthFor(length_m);
+    if (!(c > 0.0) || 2 * c >= length_m)
+        throw Error("the grips (" + significantDigits(c * 1e3) + " mm at each end) must be positive and leave a free length on the " +
+                    significantDigits(length_m * 1e3) + " mm specimen");
+}
+
 void VirtualTest::setUpClamps() {
     const Particles& p = world_.particles();
     const double L = info_.length_m;
+    o_.checkClamps(L);
     o_.clampLength_m = o_.clampLengthFor(L);
-    if (!(o_.clampLength_m > 0.0) || 2 * o_.clampLength_m >= L)
-        throw Error("the clamp length must be positive and leave a free length between the clamps");
     KinematicGroup lower, upper;
     lower.name = "lower clamp";
     upper.name = "upper clamp";

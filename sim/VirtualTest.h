@@ -31,6 +31,9 @@ struct VirtualTestOptions {
     double endDisplacement = 0.0;  // m or rad; 0 = default (tension 3 mm, torsion 90 deg, bending 8 mm)
     double speedup = 1000.0;       // simulated speed / lab speed
     double clampLength_m = 0.010;  // gripped length at each end (tension, torsion)
+    // True: clampLength_m is the lab's grip, used as given; else at most a
+    // seventh of the specimen (the convention when the study records no grip).
+    bool clampAsGiven = false;
     double supportRadius_m = 0.005;
     double indenterRadius_m = 0.005;
     // Bending: supports and indenter as triangle meshes (faceted cylinders with a
@@ -53,7 +56,15 @@ struct VirtualTestOptions {
 
     // The gripped length on a specimen of this length: the lab grips 10 mm of a
     // 70 mm petiole, a short model keeps the same proportion.
-    double clampLengthFor(double length_m) const { return std::min(clampLength_m, length_m / 7.0); }
+    // The lab's grip (> 0), used as given; 0 keeps the convention.
+    void setLabGrip(double grip_m) {
+        if (grip_m > 0.0) clampLength_m = grip_m, clampAsGiven = true;
+    }
+    double clampLengthFor(double length_m) const {
+        return clampAsGiven ? clampLength_m : std::min(clampLength_m, length_m / 7.0);
+    }
+    // Throws unless the clamps leave a free length on a specimen this long.
+    void checkClamps(double length_m) const;
 
     static double defaultLabRate(TestKind k);        // 0.05 mm/s, 360 deg/min, 5 mm/s (the study)
     static double defaultEndDisplacement(TestKind k);

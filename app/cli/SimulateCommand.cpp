@@ -29,6 +29,7 @@ struct SimulateOptions {
     double resolution_mm = 0.0;
     double speed = 0.0;
     double span_mm = 50.0;
+    double grip_mm = 0.0;  // 0 = a seventh of the length, at most 10 mm
     double end = 0.0;
     std::string direction = "left";
     double speedup = 0.0;
@@ -78,6 +79,7 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     p.kind = parseTestKind(o.test);
     p.direction = p.kind == TestKind::Torsion ? parseTwistDirection(o.direction) : TwistDirection::None;
     p.span_m = o.span_mm * 1e-3;
+    p.grip_m = o.grip_mm * 1e-3;
     if (o.speed > 0) p.rateSi = p.kind == TestKind::Torsion ? o.speed * std::numbers::pi / 180.0 / 60.0 : o.speed * 1e-3;
     if (o.end > 0) p.endDisplacement = p.kind == TestKind::Torsion ? o.end * std::numbers::pi / 180.0 : o.end * 1e-3;
 
@@ -155,6 +157,9 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
                                          "default the study's 0.05 mm/s, 360 deg/min, 5 mm/s")
         ->check(checks::positive());
     cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->check(checks::positive())->capture_default_str();
+    cmd->add_option("--grip-mm", o->grip_mm,
+                    "Tension, torsion: length held in each grip (mm; default a seventh of the length, at most 10 mm)")
+        ->check(checks::positive());
     cmd->add_option("--end", o->end, "Stop after this displacement (mm) or angle (deg)")
         ->check(checks::positive());
     cmd->add_option("--direction", o->direction, "Torsion direction: left | right")->capture_default_str();

@@ -16,7 +16,7 @@ void addImport(CLI::App& study, CliContext& ctx) {
     auto options = std::make_shared<StudyImportOptions>();
     auto* cmd = study.add_subcommand("import", "Build a study folder from the lab's specimen table (one row per test)");
     cmd->add_option("table", options->table, "Specimen table CSV (columns id, part, moisture_group, moisture_pct, "
-                                              "direction, length_mm, span_mm, test, speed, speed_unit, curve_file, image_file)")
+                                              "direction, length_mm, span_mm, grip_mm, test, speed, speed_unit, curve_file, image_file)")
         ->required();
     cmd->add_option("--out", options->outFolder, "Study folder to create")->required();
     cmd->add_option("--title", options->title, "Study title (default: the table's name)");

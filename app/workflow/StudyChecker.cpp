@@ -5,6 +5,7 @@
 #include "core/CurveCsv.h"
 #include "core/Error.h"
 #include "core/Excerpt.h"
+#include "core/SignificantDigits.h"
 #include "core/StudyIO.h"
 
 namespace petiolab::app {
@@ -56,6 +57,9 @@ StudyCheckReport checkStudy(const fs::path& folder) {
             if (sp->direction == TwistDirection::None) warn(t.id, "torsion test without direction (left/right)");
         }
         if (t.kind == TestKind::Bending && !t.span_m) warn(t.id, "bending test without span_mm");
+        if (t.grip_m && sp != nullptr && sp->length_m && 2.0 * *t.grip_m >= *sp->length_m)
+            error(t.id, "grip_mm " + significantDigits(*t.grip_m * 1e3) + " at each end leaves no free length on the " +
+                            significantDigits(*sp->length_m * 1e3) + " mm specimen '" + excerpt(sp->id) + "'");
         if (!t.rateSi) warn(t.id, "no test speed recorded");
     }
     for (const auto& s : study.specimens) {

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::set<std::string> kKnownColumns = {"id",    "part",       "moisture_group", "moisture_pct",
-                                             "direction", "length_mm", "span_mm",        "test",
+                                             "direction", "length_mm", "span_mm",        "grip_mm", "test",
                                              "speed", "speed_unit", "curve_file",     "image_file"};
 
 struct RowReader {
@@ -140,6 +140,10 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
         test.specimenId = sp.id;
         test.id = sp.id + "-" + toString(test.kind) + (n > 1 ? "-" + std::to_string(n) : "");
         if (auto span = row.number("span_mm")) test.span_m = *span * 1e-3;
+        if (auto grip = row.number("grip_mm")) {
+            if (!(*grip > 0.0)) row.fail("grip_mm", "expected a positive length (mm) held in each grip");
+            test.grip_m = *grip * 1e-3;
+        }
         if (auto speed = row.number("speed")) {
             const std::string unitText = row.text("speed_unit");
             if (unitText.empty()) row.fail("speed_unit", "speed given without speed_unit (e.g. mm/s, °/min)");

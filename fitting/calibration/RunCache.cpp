@@ -80,6 +80,8 @@ std::string runKeyText(const SimulationRequest& q, const std::string& solverVers
     j["protocol"] = {{"kind", static_cast<int>(q.protocol.kind)}, {"rate", q.protocol.rateSi},
                      {"direction", static_cast<int>(q.protocol.direction)}, {"span_m", q.protocol.span_m},
                      {"end", q.protocol.endDisplacement}};
+    // Only when given, so the keys of runs from before grips were recorded stay valid.
+    if (q.protocol.grip_m > 0.0) j["protocol"]["grip_m"] = q.protocol.grip_m;
     j["seed"] = q.seed;
     j["preset"] = q.preset;
     return j.dump();  // std::map keys: sorted, so the text is canonical

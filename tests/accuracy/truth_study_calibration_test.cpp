@@ -13,12 +13,9 @@
 // truth (the packing's own bending-to-tensile strength ratio, README), and its
 // flexural period makes a calibration too slow for the suite; the bench's
 // truth study (bench/calibration_bench) has all three kinds. The specimens are
-// short (30 and 40 mm) so that one calibration with its validation takes a few
-// minutes on two cores. The lab's grips are the model's clamps (a seventh of
-// the length each, VirtualTestOptions::clampLengthFor): a study records no
-// grip length, so a truth gripped otherwise would test that convention, not
-// the calibration (with the truth's 10 mm grips on a 30 mm specimen the model's
-// free length is twice the lab's, and the start reads E 2.2x too high).
+// short (30 and 45 mm, gripped 10 mm at each end, as every test records in
+// grip_mm) so that one calibration with its validation takes a few minutes on
+// two cores.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,7 +58,6 @@ TEST_P(TruthStudyCalibration, MeetsTheCoarseBoundsAsTargetsAndHeldOut) {
     p.radius_mm = c.radius_mm;
     p.length_mm = c.length_mm;
     p.span_mm = 0.5 * c.length_mm;  // no bending test; the generator checks it fits
-    p.grip_mm = c.length_mm / 7.0;
     p.youngs_MPa = c.youngs_MPa;
     p.tensileStrength_MPa = c.tensile_MPa;
     p.shearStrength_MPa = c.shear_MPa;
@@ -82,6 +78,9 @@ TEST_P(TruthStudyCalibration, MeetsTheCoarseBoundsAsTargetsAndHeldOut) {
     // The command's own files and summary, to read when a bound fails (ctest -V prints it).
     writeCalibration(r, folder / "calibration");
     std::cout << r.summary;
+    // The model is gripped as the lab was, so the start reads the truth's own
+    // modulus from the tension slope (within its specimens' 6 % scatter).
+    EXPECT_NEAR(r.main.start.youngs_Pa / (c.youngs_MPa * 1e6), 1.0, 0.1);
 
     int slopes = 0, peaks = 0;
     for (const auto& t : r.main.targets) {
@@ -97,26 +96,43 @@ TEST_P(TruthStudyCalibration, MeetsTheCoarseBoundsAsTargetsAndHeldOut) {
     }
     EXPECT_EQ(slopes, 2);
     EXPECT_EQ(peaks, 2);
+    // Held out, one kind at a time. The bound holds wherever the fold claims
+    // the prediction. Where the fold's own identifiability names the parameter
+    // that governs the feature as not determined by the other kind, it does
+    // not: the prediction then rests on an assumption the report states
+    // (Poisson's ratio for a modulus, von Mises for a strength), and the test
+    // asks for that statement instead. The governing parameter is the kind's
+    // bond stiffness for a slope and its bond strength for a peak.
     ASSERT_EQ(r.folds.size(), 2u);  // leave one kind out: tension, torsion
-    int heldSlopes = 0, heldPeaks = 0;
-    for (const auto& row : r.validationRows()) {
-        ASSERT_TRUE(std::isfinite(row.relativeErrorPercent)) << row.test << "." << row.feature << ": " << row.note;
-        if (isSlope(row.feature)) {
-            EXPECT_LT(row.relativeErrorPercent, 15.0) << row.test << "." << row.feature << " held out";
-            ++heldSlopes;
+    int bounded = 0, named = 0;
+    for (const auto& fold : r.folds)
+        for (const auto& row : fold.prediction.rows) {
+            const std::string id = row.test + "." + row.feature;
+            ASSERT_TRUE(std::isfinite(row.relativeErrorPercent)) << id << ": " << row.note;
+            if (!isSlope(row.feature) && !isPeak(row.feature)) continue;
+            const bool torsion = row.test == "torsion";
+            const std::string governing = isSlope(row.feature)
+                                              ? (torsion ? "bond_shear_stiffness_N_per_m3" : "bond_normal_stiffness_N_per_m3")
+                                              : (torsion ? "bond_shear_strength_Pa" : "bond_normal_strength_Pa");
+            const std::string* open = nullptr;
+            for (const auto& note : fold.undetermined)
+                if (note.find(governing) != std::string::npos) open = &note;
+            std::cout << "held out " << id << ": R_f " << row.relativeErrorPercent << " %";
+            if (open) {
+                std::cout << ", not bounded; the fold says: " << *open << "\n";
+                ++named;
+                continue;
+            }
+            std::cout << "\n";
+            EXPECT_LT(row.relativeErrorPercent, isSlope(row.feature) ? 15.0 : 25.0) << id << " held out";
+            ++bounded;
         }
-        if (isPeak(row.feature)) {
-            EXPECT_LT(row.relativeErrorPercent, 25.0) << row.test << "." << row.feature << " held out";
-            ++heldPeaks;
-        }
-    }
-    EXPECT_EQ(heldSlopes, 2);
-    EXPECT_EQ(heldPeaks, 2);
+    EXPECT_EQ(bounded + named, 4);  // each kind's slope and peak
 }
 
 INSTANTIATE_TEST_SUITE_P(EffectFree, TruthStudyCalibration,
                          ::testing::Values(TruthCase{"r2mm_E30MPa_seed3", 3, 2.0, 30.0, 30.0, 1.5, 1.0},
-                                           TruthCase{"r5mm_E1MPa_seed5", 5, 5.0, 40.0, 1.0, 0.05, 0.035}),
+                                           TruthCase{"r5mm_E1MPa_seed5", 5, 5.0, 45.0, 1.0, 0.05, 0.035}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -32,10 +32,10 @@ fs::path labFolder(const std::string& name) {
 TEST(StudyImport, BuildsStudyFromTable) {
     const fs::path d = labFolder("ok");
     writeFileAtomically(d / "specimens.csv",
-                        "id,part,moisture_group,moisture_pct,direction,length_mm,span_mm,test,speed,speed_unit,curve_file,operator\n"
-                        "P1,tip,I,60.5,right,70,,torsion,360,°/min,raw/t1.csv,Li\n"
-                        "P2,end,III,,left,70,,torsion,360,deg/min,raw/t2.csv,\n"
-                        "P1,tip,I,60.5,,70,50,bending,5,mm/s,raw/b1.csv,Li\n");
+                        "id,part,moisture_group,moisture_pct,direction,length_mm,span_mm,grip_mm,test,speed,speed_unit,curve_file,operator\n"
+                        "P1,tip,I,60.5,right,70,,12.5,torsion,360,°/min,raw/t1.csv,Li\n"
+                        "P2,end,III,,left,70,,,torsion,360,deg/min,raw/t2.csv,\n"
+                        "P1,tip,I,60.5,,70,50,,bending,5,mm/s,raw/b1.csv,Li\n");
     const auto r = importStudyTable({d / "specimens.csv", d / "study", "", false});
     ASSERT_EQ(r.study.specimens.size(), 2u);
     ASSERT_EQ(r.study.tests.size(), 3u);
@@ -47,6 +47,8 @@ TEST(StudyImport, BuildsStudyFromTable) {
     EXPECT_NEAR(*back.tests[0].rateSi, 2 * 3.14159265358979323846 / 60.0, 1e-12);
     EXPECT_NEAR(*back.tests[2].rateSi, 0.005, 1e-15);
     EXPECT_NEAR(*back.tests[2].span_m, 0.050, 1e-15);
+    EXPECT_NEAR(*back.tests[0].grip_m, 0.0125, 1e-15);
+    EXPECT_FALSE(back.tests[1].grip_m.has_value());
     EXPECT_EQ(back.tests[2].curve.size(), 3u);
     EXPECT_TRUE(fs::exists(d / "study" / "curves" / "b1.csv"));
     const auto check = checkStudy(d / "study");

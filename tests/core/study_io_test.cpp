@@ -37,6 +37,7 @@ Study smallStudy(const fs::path& folder) {
     t.kind = TestKind::Torsion;
     t.curveFile = "curves/T1.csv";
     t.rateSi = 360.0 * 3.14159265358979323846 / 180.0 / 60.0;
+    t.grip_m = 0.0125;
     s.tests.push_back(t);
     ParameterSet p;
     p.name = "study";
@@ -66,6 +67,7 @@ TEST(StudyIO, SaveAndLoadRoundTrip) {
     ASSERT_EQ(back.tests.size(), 1u);
     EXPECT_NEAR(*back.tests[0].rateSi, 2.0 * 3.14159265358979323846 / 60.0, 1e-12);  // 360°/min = 2π/60 rad/s
     EXPECT_EQ(back.tests[0].curve.size(), 3u);
+    EXPECT_NEAR(*back.tests[0].grip_m, 0.0125, 1e-15);  // written as grip_mm 12.5
     EXPECT_DOUBLE_EQ(back.parameterSets[0].get("bond_normal_stiffness_N_per_m3"), 2e9);
     EXPECT_EQ(back.results["note"], "kept");
     fs::remove_all(dir);
@@ -117,6 +119,15 @@ TEST(StudyIO, SemanticErrorsNameTheJsonPath) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("tests[0].kind"), std::string::npos) << e.what();
+    }
+    const nlohmann::json grip = nlohmann::json::parse(R"({"schema_version":1,"specimens":[{"id":"A"}],
+        "tests":[{"id":"t","specimen":"A","kind":"tension","grip_mm":0}]})");
+    try {
+        studyFromJson(grip, "study.json");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("tests[0].grip_mm"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("positive length"), std::string::npos) << e.what();
     }
 }
 

@@ -9,6 +9,8 @@
 //  - Quasi-static: the response must not depend on the loading speed once the run
 //    reports itself quasi-static (the requirement); the reference is the
 //    same run at a 3x lower speed-up.
+//  - Grips: a bar's tension stiffness is EA / L_free, so the lab's grips (which
+//    set L_free) change it by the ratio of the free lengths.
 //  - Determinism: identical inputs give identical outputs; the force sums are formed
 //    in a fixed order, so 1 and 2 threads must agree bit for bit.
 //  - Speed ramp: a half-cosine ramp v(t) = v (1 - cos(pi t / t_r)) / 2 covers
@@ -121,6 +123,41 @@ TEST(VirtualTests, TensionStiffnessScalesWithRadiusSquared) {
     const double chains = double(b.info.particles) / a.info.particles;
     EXPECT_NEAR(ratio / chains, 1.0, 0.05);
     EXPECT_NEAR(chains / 4.0, 1.0, 0.25);
+}
+
+TEST(VirtualTests, TheLabsGripsSetTheFreeLength) {
+    // 30 mm bar: by convention clamped a seventh at each end (free 21.4 mm); with
+    // the lab's 10 mm grips it is free over 10 mm, so 2.14x stiffer.
+    auto tension = [](double grip) {
+        SpecimenGeometry g;
+        g.length_m = 30e-3;
+        g.radius_m = 2e-3;
+        SimulationProtocol p;
+        p.kind = TestKind::Tension;
+        p.endDisplacement = 0.05e-3;
+        p.grip_m = grip;
+        DemRunSettings s;
+        s.preset = "default";
+        s.diameter_m = 1e-3;
+        s.packing = "sc";
+        s.curvePoints = 100;  // loaded over the preset's natural periods of each free length
+        NullFeedback fb;
+        return runDemTest(studyParameters(), g, p, s, fb);
+    };
+    const DemRunReport convention = tension(0.0), gripped = tension(10e-3);
+    ASSERT_TRUE(convention.test.quasiStatic) << convention.test.warnings.back();
+    ASSERT_TRUE(gripped.test.quasiStatic) << gripped.test.warnings.back();
+    EXPECT_NEAR(convention.diagnostics.at("gauge_length_mm"), 30.0 * 5.0 / 7.0, 1e-9);
+    EXPECT_NEAR(gripped.diagnostics.at("gauge_length_mm"), 10.0, 1e-9);
+    const double ratio = gripped.test.features.at("slope_N_per_mm") / convention.test.features.at("slope_N_per_mm");
+    // Within the lattice's 1 mm quantisation of each free length (two ends).
+    EXPECT_NEAR(ratio, (30.0 * 5.0 / 7.0) / 10.0, 0.25);
+    try {
+        tension(15e-3);
+        FAIL() << "grips that hold the whole specimen";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("grips (15 mm at each end)"), std::string::npos) << e.what();
+    }
 }
 
 TEST(VirtualTests, TorsionStiffnessScalesWithRadiusToTheFourth) {

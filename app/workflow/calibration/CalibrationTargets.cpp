@@ -231,7 +231,7 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
         const auto tests = testsOfKind(analysis, kind, options);
         if (tests.empty()) throw Error("target '" + spec + "': the study has no analysed " + t.test + " test");
         std::vector<std::pair<std::string, double>> values;
-        std::vector<double> failures, linearEnds, lengths, spans, rates;
+        std::vector<double> failures, linearEnds, lengths, spans, grips, rates;
         int left = 0, right = 0;
         for (const TestAnalysis* ta : tests) {
             const auto v = labFeature(*ta, t.feature);
@@ -245,6 +245,7 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
             for (const auto& rec : study.tests)
                 if (rec.id == ta->testId) {
                     if (rec.span_m) spans.push_back(*rec.span_m);
+                    if (rec.grip_m) grips.push_back(*rec.grip_m);
                     if (rec.rateSi) rates.push_back(*rec.rateSi);
                     if (!t.measuredCurve && !rec.curve.empty()) t.measuredCurve = rec.curve;
                     if (!rec.curve.empty()) t.measuredCurves.push_back(rec.curve);
@@ -278,6 +279,7 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
         q.specimen.radiusKind = section.source;
         if (!lengths.empty()) q.specimen.length_m = meanOf(lengths);
         if (!spans.empty()) q.protocol.span_m = meanOf(spans);
+        if (!grips.empty() && kind != TestKind::Bending) q.protocol.grip_m = meanOf(grips);
         if (!rates.empty()) q.protocol.rateSi = meanOf(rates);
         if (kind == TestKind::Torsion) q.protocol.direction = right > left ? TwistDirection::Right : TwistDirection::Left;
         out.push_back(std::move(t));
@@ -316,9 +318,11 @@ std::vector<fitting::MeasuredMechanics> measuredMechanics(const std::vector<Cali
         m.geometry.secondMoment_m4 = kPi * std::pow(r, 4) / 4.0;
         m.geometry.polarMoment_m4 = kPi * std::pow(r, 4) / 2.0;
         m.geometry.outerDistance_m = r;
-        // The free length the virtual test will have (sim's clamp rule).
-        m.geometry.freeLength_m =
-            kind == TestKind::Bending ? any->request.protocol.span_m : L - 2.0 * sim::VirtualTestOptions{}.clampLengthFor(L);
+        // The free length the virtual test will have: between the lab's grips,
+        // or by sim's clamp rule where the study records none.
+        sim::VirtualTestOptions clamps;
+        clamps.setLabGrip(any->request.protocol.grip_m);
+        m.geometry.freeLength_m = kind == TestKind::Bending ? any->request.protocol.span_m : L - 2.0 * clamps.clampLengthFor(L);
         out.push_back(m);
     }
     return out;

@@ -126,6 +126,7 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
         t.curveFile = "curves/" + t.id + ".csv";
         t.rateSi = torsion ? p.torsionRate_deg_per_min / 60.0 * kPi / 180.0 : xRate * 1e-3;
         if (kind == TestKind::Bending) t.span_m = p.span_mm * 1e-3;
+        else t.grip_m = p.grip_mm * 1e-3;
         tests.push_back({{"test_id", t.id},
                          {"kind", toString(kind)},
                          {"moisture_group", group},
