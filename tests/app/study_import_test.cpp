@@ -56,6 +56,29 @@ TEST(StudyImport, BuildsStudyFromTable) {
     fs::remove_all(d);
 }
 
+TEST(StudyImport, GripsThatHoldTheWholeSpecimenAreAnError) {
+    const fs::path d = labFolder("grips");
+    writeFileAtomically(d / "specimens.csv",
+                        "id,part,direction,length_mm,grip_mm,test,speed,speed_unit,curve_file\n"
+                        "P1,tip,right,70,35,torsion,360,°/min,raw/t1.csv\n");
+    importStudyTable({d / "specimens.csv", d / "study", "", false});
+    const auto check = checkStudy(d / "study");
+    EXPECT_EQ(check.errorCount(), 1);
+    bool named = false;
+    for (const auto& issue : check.problems)
+        named = named || issue.message.find("grip_mm 35 at each end leaves no free length on the 70 mm specimen") != std::string::npos;
+    EXPECT_TRUE(named);
+    writeFileAtomically(d / "negative.csv", "id,length_mm,grip_mm,test,curve_file\nP1,70,-2,tension,raw/b1.csv\n");
+    try {
+        importStudyTable({d / "negative.csv", d / "study2", "", false});
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("positive length"), std::string::npos) << e.what();
+        EXPECT_EQ(e.where().line, 2);
+    }
+    fs::remove_all(d);
+}
+
 TEST(StudyImport, BadCellNamesLineAndColumn) {
     const fs::path d = labFolder("bad");
     writeFileAtomically(d / "specimens.csv",
