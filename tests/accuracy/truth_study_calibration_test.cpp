@@ -81,6 +81,7 @@ TEST_P(TruthStudyCalibration, MeetsTheCoarseBoundsAsTargetsAndHeldOut) {
     // The model is gripped as the lab was, so the start reads the truth's own
     // modulus from the tension slope (within its specimens' 6 % scatter).
     EXPECT_NEAR(r.main.start.youngs_Pa / (c.youngs_MPa * 1e6), 1.0, 0.1);
+    EXPECT_NE(r.summary.find("clamped 10 mm at each end (the study's grip_mm)"), std::string::npos);
 
     int slopes = 0, peaks = 0;
     for (const auto& t : r.main.targets) {

@@ -9,6 +9,7 @@
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 
 #include "core/SignificantDigits.h"
+#include "sim/VirtualTest.h"
 
 namespace petiolab::app {
 
@@ -62,8 +63,19 @@ std::string calibrationSummary(const Study& study, const CalibrationWorkflowOpti
       << ", " << o.replicates << " replicate(s)); spheres of " << fmt(r.particleDiameter_m * 1e3, 3)
       << " mm for every specimen of the study\n";
     s << "Model sections:\n";
-    for (const auto& [kind, sec] : r.sections)
-        s << "  " << kind << ": circle of radius " << fmt(sec.radius_m * 1e3, 3) << " mm, " << sec.source << "\n";
+    for (const auto& [kind, sec] : r.sections) {
+        s << "  " << kind << ": circle of radius " << fmt(sec.radius_m * 1e3, 3) << " mm, " << sec.source;
+        // Tension and torsion: what the clamps hold sets the free length.
+        for (const auto& t : r.main.targets) {
+            if (t.test != kind || t.request.protocol.kind == TestKind::Bending) continue;
+            sim::VirtualTestOptions clamps;
+            clamps.setLabGrip(t.request.protocol.grip_m);
+            s << "; clamped " << fmt(clamps.clampLengthFor(t.request.specimen.length_m) * 1e3, 3) << " mm at each end"
+              << (t.request.protocol.grip_m > 0 ? " (the study's grip_mm)" : " (no grip_mm in the study: a seventh of the length, at most 10 mm)");
+            break;
+        }
+        s << "\n";
+    }
     const auto& m = r.map;
     s << "The packing as a continuum (effective-property map, " << m.runs << " runs of a unit specimen):\n"
       << "  E = " << fmt(m.e1, 3) << " S_n d, G = " << fmt(m.g1, 3) << " S_n d at S_t/S_n = " << fmt(m.alpha1, 3)
