@@ -107,6 +107,7 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
       speed_(spin(0.001, 100000, 3, "")),
       direction_(new QComboBox),
       span_(spin(1, 1000, 2, " mm")),
+      grip_(spin(0, 500, 2, " mm")),
       end_(spin(0, 3600, 3, "")),
       length_(spin(2, 1000, 2, " mm")),
       specimen_(new QComboBox),
@@ -156,6 +157,8 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     end_->setSpecialValueText(tr("protocol default"));
     length_->setValue(70.0);
     span_->setValue(50.0);
+    grip_->setSpecialValueText(tr("a seventh of the length, at most 10 mm"));
+    grip_->setToolTip(tr("Length held in each grip (tension, torsion): the free length is the rest"));
     radius_->setValue(2.5);
 
     auto* form = new QFormLayout;
@@ -172,6 +175,7 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     form->addRow(tr("Speed"), speed_);
     form->addRow(tr("Direction (torsion)"), direction_);
     form->addRow(tr("Span (bending)"), span_);
+    form->addRow(tr("Grips (tension, torsion)"), grip_);
     form->addRow(tr("End"), end_);
     form->addRow(tr("Resolution"), quality_);
     form->addRow(tr("Seed"), seed_);
@@ -277,6 +281,7 @@ void SimulationPage::testKindChanged(int index) {
                          .arg(torsion ? tr("90 °") : k == TestKind::Tension ? tr("3 mm") : tr("8 mm")));
     direction_->setEnabled(torsion);
     span_->setEnabled(k == TestKind::Bending);
+    grip_->setEnabled(k != TestKind::Bending);
     const LabAxes a = labAxes(k);
     plot_->xAxis->setLabel(a.xLabel);
     plot_->yAxis->setLabel(a.yLabel);
@@ -319,6 +324,12 @@ SimulationPage::Inputs SimulationPage::inputs() const {
     in.protocol.direction = torsion ? (direction_->currentIndex() == 1 ? TwistDirection::Right : TwistDirection::Left)
                                     : TwistDirection::None;
     in.protocol.span_m = span_->value() * 1e-3;
+    if (in.protocol.kind != TestKind::Bending) {
+        in.protocol.grip_m = grip_->value() * 1e-3;
+        sim::VirtualTestOptions clamps;
+        clamps.setLabGrip(in.protocol.grip_m);
+        clamps.checkClamps(in.geometry.length_m);  // the run's own message, before a run starts
+    }
     // Lab units to SI exactly as `petiolab simulate` converts them.
     in.protocol.rateSi = torsion ? speed_->value() * std::numbers::pi / 180.0 / 60.0 : speed_->value() * 1e-3;
     if (end_->value() > 0)

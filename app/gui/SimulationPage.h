@@ -107,6 +107,7 @@ public:
     QDoubleSpinBox* lengthSpin() const { return length_; }
     QDoubleSpinBox* radiusSpin() const { return radius_; }
     QDoubleSpinBox* spanSpin() const { return span_; }
+    QDoubleSpinBox* gripSpin() const { return grip_; }
     QDoubleSpinBox* endSpin() const { return end_; }
     QDoubleSpinBox* speedSpin() const { return speed_; }
     QSpinBox* seedSpin() const { return seed_; }
@@ -145,6 +146,7 @@ private:
     QDoubleSpinBox* speed_;
     QComboBox* direction_;
     QDoubleSpinBox* span_;
+    QDoubleSpinBox* grip_;
     QDoubleSpinBox* end_;
     QDoubleSpinBox* length_;
     QComboBox* specimen_;

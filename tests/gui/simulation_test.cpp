@@ -380,6 +380,30 @@ private slots:
         QVERIFY2(ticks >= 5 && maxGap < 500, qPrintable(info));
     }
 
+    void gripsReachTheRunAndTooLongGripsAreRefused() {
+        // Tension on a 30 mm specimen: 10 mm grips reach the protocol in SI; by
+        // default (0) the run keeps the convention; 15 mm grips leave nothing free.
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        page.testCombo()->setCurrentIndex(1);
+        page.lengthSpin()->setValue(30.0);
+        QVERIFY(page.gripSpin()->isEnabled());
+        QCOMPARE(page.inputs().protocol.grip_m, 0.0);
+        page.gripSpin()->setValue(10.0);
+        QCOMPARE(page.inputs().protocol.grip_m, 10e-3);
+        page.gripSpin()->setValue(15.0);
+        try {
+            (void)page.inputs();
+            QFAIL("grips holding the whole specimen were accepted");
+        } catch (const Error& e) {
+            QVERIFY2(std::string(e.what()).find("grips (15 mm at each end)") != std::string::npos, e.what());
+        }
+        page.testCombo()->setCurrentIndex(0);  // bending: no grips
+        page.spanSpin()->setValue(20.0);
+        QVERIFY(!page.gripSpin()->isEnabled());
+        QCOMPARE(page.inputs().protocol.grip_m, 0.0);
+    }
+
     void sectionOfTheImagesPageBecomesTheSpecimen() {
         // A half annulus (outer 480 px = 4.8 mm, inner 280 px = 2.8 mm) at 10 µm/px:
         // the Images page's outline, offered to the Simulation page, must enclose
