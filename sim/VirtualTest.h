@@ -65,6 +65,13 @@ struct VirtualTestOptions {
     }
     // Throws unless the clamps leave a free length on a specimen this long.
     void checkClamps(double length_m) const;
+    // What a run clamps at each end of a specimen this long, given the lab's
+    // grip (0: none recorded, the convention).
+    static double clampLengthFor(double length_m, double grip_m) {
+        VirtualTestOptions o;
+        o.setLabGrip(grip_m);
+        return o.clampLengthFor(length_m);
+    }
 
     static double defaultLabRate(TestKind k);        // 0.05 mm/s, 360 deg/min, 5 mm/s (the study)
     static double defaultEndDisplacement(TestKind k);

@@ -68,9 +68,8 @@ std::string calibrationSummary(const Study& study, const CalibrationWorkflowOpti
         // Tension and torsion: what the clamps hold sets the free length.
         for (const auto& t : r.main.targets) {
             if (t.test != kind || t.request.protocol.kind == TestKind::Bending) continue;
-            sim::VirtualTestOptions clamps;
-            clamps.setLabGrip(t.request.protocol.grip_m);
-            s << "; clamped " << fmt(clamps.clampLengthFor(t.request.specimen.length_m) * 1e3, 3) << " mm at each end"
+            const double clamp = sim::VirtualTestOptions::clampLengthFor(t.request.specimen.length_m, t.request.protocol.grip_m);
+            s << "; clamped " << fmt(clamp * 1e3, 3) << " mm at each end"
               << (t.request.protocol.grip_m > 0 ? " (the study's grip_mm)" : " (no grip_mm in the study: a seventh of the length, at most 10 mm)");
             break;
         }

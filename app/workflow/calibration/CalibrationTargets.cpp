@@ -320,9 +320,9 @@ std::vector<fitting::MeasuredMechanics> measuredMechanics(const std::vector<Cali
         m.geometry.outerDistance_m = r;
         // The free length the virtual test will have: between the lab's grips,
         // or by sim's clamp rule where the study records none.
-        sim::VirtualTestOptions clamps;
-        clamps.setLabGrip(any->request.protocol.grip_m);
-        m.geometry.freeLength_m = kind == TestKind::Bending ? any->request.protocol.span_m : L - 2.0 * clamps.clampLengthFor(L);
+        m.geometry.freeLength_m =
+            kind == TestKind::Bending ? any->request.protocol.span_m
+                                      : L - 2.0 * sim::VirtualTestOptions::clampLengthFor(L, any->request.protocol.grip_m);
         out.push_back(m);
     }
     return out;
