@@ -4,6 +4,7 @@
 #include "app/cli/CurveCommand.h"
 #include "app/cli/DiagnoseCommand.h"
 #include "app/cli/DoeCommand.h"
+#include "app/cli/GapBenchmarkCommand.h"
 #include "app/cli/OptimiseCommand.h"
 #include "app/cli/RsmCommand.h"
 #include "app/cli/SampleImageCommand.h"
@@ -25,6 +26,7 @@ void addAllCommands(CLI::App& app, CliContext& context) {
     addCurveCommand(app, context);
     addDiagnoseCommand(app, context);
     addDoeCommand(app, context);
+    addGapBenchmarkCommand(app, context);
     addOptimiseCommand(app, context);
     addRsmCommand(app, context);
     addSampleImageCommand(app, context);

@@ -27,6 +27,7 @@ struct DiagnoseOptions {
     double radius_mm = 0.0;
     double fdr = 0.05;
     int refit = 2;
+    int refitSteps = 2;
     int bootstrap = 400;
     bool json = false;
 };
@@ -42,6 +43,7 @@ void run(const DiagnoseOptions& o, CliContext& ctx) {
     DiagnosisOptions d;
     if (o.effects != "all") d.effects = splitList(o.effects);
     d.refitCandidates = o.refit;
+    d.refitSteps = o.refitSteps;
     d.bootstrapReplicates = o.bootstrap;
     GapMapWorkflowOptions& w = d.gapMap;
     w.parameters = sim::readParameterSetFile(params.string());
@@ -82,6 +84,10 @@ void addDiagnoseCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--effects", o->effects, "Effects screened: all (default) or names, comma separated");
     cmd->add_option("--refit", o->refit, "Candidates refitted for real and measured on held-out tests (default 2)")
         ->check(checks::integerBetween(1, 20));
+    cmd->add_option("--refit-steps", o->refitSteps,
+                    "Gauss-Newton steps of each refit: 1 = the linearised step from the screening, each further one "
+                    "from the cells simulated at the last (default 2)")
+        ->check(checks::integerBetween(1, 10));
     cmd->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates of the held-out shrink's interval (default 400)")
         ->check(checks::integerBetween(0, 100000));
     cmd->add_option("--replicates", o->replicates, "Packing seeds per group (the model's own scatter)")

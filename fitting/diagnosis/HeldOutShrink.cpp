@@ -52,13 +52,33 @@ ShrinkMeasure measureShrink(const Eigen::VectorXd& before, const Eigen::VectorXd
     for (Eigen::Index b = 0; b < labShift.rows(); ++b) {
         // A lab value up by d standard errors takes d off the gap model - lab.
         const Eigen::VectorXd shift = labShift.row(b).transpose();
-        replicate.push_back(shrinkOf(totalLoss(before - shift, o.huberCap), totalLoss(after - shift, o.huberCap)));
+        const double after_b = totalLoss(after - shift, o.huberCap);
+        m.replicateLossAfter.push_back(after_b);
+        replicate.push_back(shrinkOf(totalLoss(before - shift, o.huberCap), after_b));
     }
     std::sort(replicate.begin(), replicate.end());
     m.replicates = static_cast<int>(replicate.size());
     m.low = quantile(replicate, 0.5 * (1.0 - o.level));
     m.high = quantile(replicate, 0.5 * (1.0 + o.level));
     return m;
+}
+
+ControlComparison compareWithControl(const ShrinkMeasure& effect, const ShrinkMeasure& control, double level) {
+    if (!(level > 0 && level < 1)) throw Error("shrink: the interval's level must lie in (0, 1)");
+    ControlComparison c;
+    c.gain = shrinkOf(control.lossAfter, effect.lossAfter);
+    c.low = c.high = c.gain;
+    const std::size_t n = effect.replicateLossAfter.size();
+    if (n == 0 || n != control.replicateLossAfter.size() || effect.cells != control.cells) return c;
+    std::vector<double> replicate;
+    for (std::size_t b = 0; b < n; ++b)
+        replicate.push_back(shrinkOf(control.replicateLossAfter[b], effect.replicateLossAfter[b]));
+    std::sort(replicate.begin(), replicate.end());
+    c.paired = true;
+    c.replicates = static_cast<int>(n);
+    c.low = quantile(replicate, 0.5 * (1.0 - level));
+    c.high = quantile(replicate, 0.5 * (1.0 + level));
+    return c;
 }
 
 }  // namespace petiolab::fitting

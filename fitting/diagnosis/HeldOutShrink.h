@@ -15,6 +15,8 @@
 //    from resampled specimens), which moves its gap before and after alike.
 #include <vector>
 
+#include <vector>
+
 #include <Eigen/Dense>
 
 namespace petiolab::fitting {
@@ -34,7 +36,26 @@ struct ShrinkMeasure {
     double high = 0.0;
     int replicates = 0;   // bootstrap replicates used (0: no interval)
     int cells = 0;
+    // The loss after, per bootstrap replicate in the replicates' order: paired
+    // with another refit's measured on the same cells with the same replicates.
+    std::vector<double> replicateLossAfter;
 };
+
+// An effect's refit against the control (the base parameters refitted alone)
+// on the same held-out cells: the share of the gap the control leaves that
+// the effect closes, 1 - L_effect / L_control, with its bootstrap interval
+// over the same replicates, paired. Two refits that both shrink a large gap
+// by most of it differ little in their shrinks; whether the effect predicts
+// the held-out tests better than the base parameters alone shows here.
+struct ControlComparison {
+    double gain = 0.0;
+    double low = 0.0;
+    double high = 0.0;
+    int replicates = 0;
+    bool paired = false;  // false: no common replicates (no interval; the caller falls back)
+};
+
+ControlComparison compareWithControl(const ShrinkMeasure& effect, const ShrinkMeasure& control, double level = 0.95);
 
 // The Huber loss of one standardised gap (see above).
 double huberLoss(double z, double cap);

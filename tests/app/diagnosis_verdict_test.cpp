@@ -82,3 +82,25 @@ TEST(DiagnosisVerdict, AnEffectMustShrinkTheHeldOutGapBeyondABaseOnlyRefit) {
     std::vector<ShrinkResult> strong{refit("a", 0.6, 0.4, 0.7)};
     EXPECT_EQ(rankRefitsAndChooseVerdict(strong, screening("a", {{"a", true}}), &control), "a");
 }
+
+// Both refits shrink a large gap by most of it, their intervals overlap; but
+// replicate by replicate (the same held-out cells, the same bootstrap) the
+// effect leaves a third of what the control leaves: it is the verdict. An
+// effect no better than the control, replicate by replicate, is not.
+TEST(DiagnosisVerdict, BeyondTheControlIsJudgedPairedOnTheSameReplicates) {
+    auto measured = [](const std::string& effect, double shrink, double low, double high, std::vector<double> lossAfter) {
+        ShrinkResult r = refit(effect, shrink, low, high);
+        r.cells[0].test = "tension";
+        r.measure.cells = 1;
+        r.measure.lossAfter = lossAfter.front();
+        r.measure.replicateLossAfter = std::move(lossAfter);
+        return r;
+    };
+    const ShrinkResult control = measured("no effect", 0.96, 0.93, 0.963, {3.0, 2.5, 3.5, 3.2});
+    std::vector<ShrinkResult> better{measured("a", 0.976, 0.94, 0.979, {1.0, 0.9, 1.2, 1.1})};
+    EXPECT_EQ(rankRefitsAndChooseVerdict(better, screening("a", {{"a", true}}), &control), "a");
+    EXPECT_TRUE(better[0].comparedWithControl);
+    EXPECT_NEAR(better[0].beyondControl.gain, 1.0 - 1.0 / 3.0, 1e-12);
+    std::vector<ShrinkResult> same{measured("a", 0.965, 0.94, 0.97, {2.9, 2.7, 3.4, 3.3})};
+    EXPECT_EQ(rankRefitsAndChooseVerdict(same, screening("a", {{"a", true}}), &control), "none");
+}

@@ -137,3 +137,26 @@ TEST(HeldOutShrink, ShrinkAndItsBootstrapIntervalByHand) {
     EXPECT_THROW(measureShrink(before, Eigen::VectorXd::Zero(3), Eigen::MatrixXd(0, 2)), Error);
     EXPECT_THROW(measureShrink(Eigen::VectorXd(0), Eigen::VectorXd(0), Eigen::MatrixXd(0, 0)), Error);
 }
+
+// The same cells before (2, -2); the control leaves (1, 0), loss 1; the
+// effect (0.5, 0), loss 0.25: it closes 1 - 0.25/1 = 75 % of what the
+// control leaves. Replicates (0, 0) and (1, -1): the control's after
+// (0, 1), loss 1, the effect's (-0.5, 1), loss 1.25: gain -0.25. The 50 %
+// interval of (0.75, -0.25): 0 and 0.5, paired replicate by replicate.
+TEST(HeldOutShrink, BeyondTheControlPairedByHand) {
+    const Eigen::VectorXd before{{2.0, -2.0}}, control{{1.0, 0.0}}, effect{{0.5, 0.0}};
+    const Eigen::MatrixXd shift{{0.0, 0.0}, {1.0, -1.0}};
+    const ShrinkMeasure c = measureShrink(before, control, shift), e = measureShrink(before, effect, shift);
+    ASSERT_EQ(e.replicateLossAfter.size(), 2u);
+    EXPECT_DOUBLE_EQ(e.replicateLossAfter[1], 1.25);
+    const ControlComparison x = compareWithControl(e, c, 0.5);
+    EXPECT_TRUE(x.paired);
+    EXPECT_DOUBLE_EQ(x.gain, 0.75);
+    EXPECT_NEAR(x.low, 0.0, 1e-12);
+    EXPECT_NEAR(x.high, 0.5, 1e-12);
+    // Without common replicates: the gain alone, not paired.
+    const ControlComparison unpaired =
+        compareWithControl(measureShrink(before, effect, Eigen::MatrixXd(0, 2)), c, 0.5);
+    EXPECT_FALSE(unpaired.paired);
+    EXPECT_DOUBLE_EQ(unpaired.gain, 0.75);
+}

@@ -49,12 +49,16 @@ std::string summaryOf(const DiagnosisResult& r) {
               << (x.measured() ? significantDigits(100.0 * x.measure.shrink) + " % (" + significantDigits(100.0 * x.measure.low) +
                                      " to " + significantDigits(100.0 * x.measure.high) + " %)"
                                : x.note)
+              << (x.comparedWithControl ? "; beyond the control " + significantDigits(100.0 * x.beyondControl.gain) + " % (" +
+                                              significantDigits(100.0 * x.beyondControl.low) + " to " +
+                                              significantDigits(100.0 * x.beyondControl.high) + " %)"
+                                        : std::string())
               << "\n";
     }
     if (r.baseOnly.measured())
         o << "  control, the base parameters refitted alone: " << significantDigits(100.0 * r.baseOnly.measure.shrink)
           << " % (" << significantDigits(100.0 * r.baseOnly.measure.low) << " to "
-          << significantDigits(100.0 * r.baseOnly.measure.high) << " %); an effect must shrink the held-out gap beyond it\n";
+          << significantDigits(100.0 * r.baseOnly.measure.high) << " %); an effect must shrink the held-out gap beyond it (paired: the share of the gap it leaves that the effect closes, its interval above 0)\n";
     o << "verdict: " << r.verdict << "\n";
     o << r.shrink.summary();
     if (r.pairShrink.measured()) o << "together with the effect it cannot be told from:\n" << r.pairShrink.summary();
@@ -185,6 +189,7 @@ DiagnosisResult runDiagnosis(const Study& study, Simulator& simulator, const fit
     ro.falseDiscoveryRate = fdr;
     ro.bootstrapReplicates = options.bootstrapReplicates;
     ro.huberCap = so.huberCap;
+    ro.refitSteps = options.refitSteps;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
         ShrinkEffect effect;
         for (const auto& c : columns)
@@ -240,6 +245,15 @@ DiagnosisResult runDiagnosis(const Study& study, Simulator& simulator, const fit
     return r;
 }
 
+std::vector<std::string> DiagnosisResult::rankedEffects() const {
+    std::vector<std::string> order;
+    for (const auto& x : refits)
+        if (x.measured()) order.push_back(x.effect);
+    for (const auto& e : screening.ranking)
+        if (std::find(order.begin(), order.end(), e.effect) == order.end()) order.push_back(e.effect);
+    return order;
+}
+
 nlohmann::json DiagnosisResult::toJson() const {
     const nlohmann::json s = screening.toJson();
     nlohmann::json notTestable = nlohmann::json::array();
@@ -260,26 +274,26 @@ nlohmann::json DiagnosisResult::toJson() const {
                         e["refitted"] = true;
                         e["held_out_shrink"] = x.measure.shrink;
                         e["held_out_interval"] = {x.measure.low, x.measure.high};
+                        if (x.comparedWithControl) {
+                            e["beyond_control"] = x.beyondControl.gain;
+                            e["beyond_control_interval"] = {x.beyondControl.low, x.beyondControl.high};
+                        }
                         e["params"] = x.refittedModel.parameters;
                     }
                 return e;
             }
         return nlohmann::json();
     };
-    std::vector<std::string> order;
-    for (const auto& x : refits)
-        if (x.measured()) order.push_back(x.effect);
-    for (const auto& e : screening.ranking)
-        if (std::find(order.begin(), order.end(), e.effect) == order.end()) order.push_back(e.effect);
-    for (const auto& effect : order) ranking.push_back(entry(effect));
+    for (const auto& effect : rankedEffects()) ranking.push_back(entry(effect));
     return {{"verdict", verdict},
             {"screening_verdict", s.at("verdict")},
             {"ranking", ranking},
             {"ranking_method", "the top candidates of a screening (local sensitivities at one seed, the base "
                                "parameters' directions projected out) refitted with the base parameters and ranked by "
                                "their shrink of the gap on held-out tests; the verdict beats the scatter in the "
-                               "screening and shrinks the held-out gap (interval above 0 and above the interval of "
-                               "the base parameters refitted alone, shrink_control)"},
+                               "screening and shrinks the held-out gap (interval above 0) beyond the base parameters "
+                               "refitted alone (shrink_control): it closes part of the gap they leave, a paired "
+                               "bootstrap interval above 0 (beyond_control)"},
             {"gap_map", gapMap.map.toJson()},
             {"not_separable", s.at("not_separable")},
             {"not_testable", notTestable},

@@ -12,7 +12,8 @@
 //    the cell's standard error.
 //  - then the top candidates of the screening (its verdict and the next best,
 //    refitCandidates in all) are refitted for real (ShrinkWorkflow.h): with
-//    the base parameters on all but one fold of tests, simulated, the gap
+//    the base parameters on all but one fold of tests (a linearised step,
+//    then a chord step from the cells simulated there), simulated, the gap
 //    measured on the fold held out. They are ranked by that held-out shrink;
 //    the verdict is the first that beats the scatter in the screening and
 //    shrinks the held-out gap (its bootstrap interval above 0, and above that
@@ -42,6 +43,7 @@ struct DiagnosisOptions {
     double alpha = 0.05;
     int bootstrapReplicates = 400;  // of the shrink's interval
     int refitCandidates = 2;        // how many of the screening's candidates are refitted for real
+    int refitSteps = 2;             // Gauss-Newton steps of each refit (ShrinkRunOptions::refitSteps)
 };
 
 struct DiagnosisResult {
@@ -68,6 +70,9 @@ struct DiagnosisResult {
     double wall_s = 0.0;
     std::string summary;
     nlohmann::json toJson() const;
+    // The effects in diagnosis.json's ranking order: the refitted candidates
+    // by held-out shrink, then the rest in the screening's order.
+    std::vector<std::string> rankedEffects() const;
 };
 
 DiagnosisResult runDiagnosis(const Study& study, Simulator& simulator, const fitting::SimulatorFactory& factory,

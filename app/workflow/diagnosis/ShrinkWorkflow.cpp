@@ -1,6 +1,7 @@
 #include "app/workflow/diagnosis/ShrinkWorkflow.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -215,16 +216,51 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
         return fitting::refitWithEffects(z, screened.base, effect.change, fitted, effect.reach, ro, screened.baseParameters);
     };
 
+    // The model's cells at `point` for the groups `inGroup` accepts, at the
+    // screening's one seed.
+    const std::vector<fitting::CalibrationTarget>& targets = gapMap.inputs.targets;
+    int simulations = 0;
+    const int totalSimulations = static_cast<int>(folds.size() + 1) * std::max(1, o.refitSteps);
+    auto simulateAt = [&](const std::map<std::string, double>& point, const std::function<bool(const std::string&)>& inGroup) {
+        std::vector<fitting::CalibrationTarget> subset;
+        for (std::size_t i = 0; i < targets.size(); ++i)
+            if (inGroup(samples[i].group.label())) subset.push_back(targets[i]);
+        SubFeedback fb(feedback, static_cast<double>(simulations) / totalSimulations,
+                       static_cast<double>(simulations + 1) / totalSimulations);
+        ++simulations;
+        const fitting::CalibrationStage stage =
+            fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {point}, fb);
+        feedback.throwIfCancelled();
+        return stage.runs.empty() ? std::map<std::string, double>{} : modelCellsAt(gapMap.inputs, stage.runs.front(), fdr);
+    };
+    // The groups a fold's held-out tests (or its kept ones) lie in.
+    auto groupsOf = [&](const Fold& f, bool heldOut) {
+        std::set<std::string> groups;
+        for (const auto& sample : samples)
+            for (std::size_t i = 0; i < sample.lab.size(); ++i)
+                if ((f.heldOut.count(testOf(sample, i)) > 0) == heldOut) groups.insert(sample.group.label());
+        return groups;
+    };
+    // A chord step: the same sensitivities from the last step's simulated
+    // cells, so the refit corrects its own linearisation: the gap there
+    // less what the last step was predicted to do, solved afresh.
+    auto chord = [&](const Eigen::VectorXd& zAt, const fitting::EffectRefitStep& last) {
+        Eigen::VectorXd z = zAt - screened.base * last.baseLogStep;
+        if (last.magnitudes.size() > 0) z -= effect.change * last.magnitudes;
+        return refit(z);
+    };
+
     std::vector<std::map<std::string, double>> points;
-    std::vector<std::map<std::string, double>> heldLab;
+    std::vector<std::map<std::string, double>> heldLab, keptLab;
     for (const Fold& f : folds) {
         const auto kept = restricted(samples, [&](const fitting::GapSample&, const std::string& id) { return !f.heldOut.count(id); });
         const auto held = restricted(samples, [&](const fitting::GapSample&, const std::string& id) { return f.heldOut.count(id) > 0; });
         heldLab.push_back(labCells(held, fdr));
+        keptLab.push_back(labCells(kept, fdr));
         ShrinkFold fold;
         fold.heldOut = f.name;
         fold.heldOutCells = static_cast<int>(heldLab.back().size());
-        fold.step = refit(gaps(labCells(kept, fdr), screened.at0));
+        fold.step = refit(gaps(keptLab.back(), screened.at0));
         fold.parameters = pointOf(fold.step, screened, effect, specs, calibrated);
         points.push_back(fold.parameters);
         r.folds.push_back(std::move(fold));
@@ -237,29 +273,34 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
 
     feedback.message("shrink: " + effect.name + " refitted without each of " + std::to_string(folds.size()) +
                      " fold(s) of tests, simulated");
-    // A fold's refit is simulated only for the groups its held-out tests lie
+    // Further steps: each fold's point simulated on the groups of its kept
+    // tests only (never the held-out ones: they must not steer the refit),
+    // the refit on every test on every group.
+    for (int step = 1; step < o.refitSteps; ++step) {
+        for (std::size_t k = 0; k < folds.size(); ++k) {
+            const std::set<std::string> keptGroups = groupsOf(folds[k], false);
+            const auto cells = simulateAt(points[k], [&](const std::string& g) { return keptGroups.count(g) > 0; });
+            ShrinkFold& fold = r.folds[k];
+            fold.step = chord(gaps(keptLab[k], cells), fold.step);
+            fold.step.notes.push_back("step " + std::to_string(step + 1) + ": from the simulated cells of step " +
+                                      std::to_string(step));
+            fold.parameters = points[k] = pointOf(fold.step, screened, effect, specs, calibrated);
+        }
+        const auto cells = simulateAt(points.back(), [](const std::string&) { return true; });
+        r.refittedModel.step = chord(gaps(labAll, cells), r.refittedModel.step);
+        r.refittedModel.parameters = points.back() = pointOf(r.refittedModel.step, screened, effect, specs, calibrated);
+    }
+    // The final points: a fold's only for the groups its held-out tests lie
     // in (a moisture group held out: a third of the runs); the refit on every
-    // test, for every group. All at the screening's one seed.
-    const std::vector<fitting::CalibrationTarget>& targets = gapMap.inputs.targets;
+    // test, for every group.
     std::vector<std::map<std::string, double>> at;
     for (std::size_t k = 0; k < points.size(); ++k) {
-        std::vector<fitting::CalibrationTarget> subset;
         if (k < folds.size()) {
-            std::set<std::string> groups;
-            for (const auto& sample : samples)
-                for (std::size_t i = 0; i < sample.lab.size(); ++i)
-                    if (folds[k].heldOut.count(testOf(sample, i))) groups.insert(sample.group.label());
-            for (std::size_t i = 0; i < targets.size(); ++i)
-                if (groups.count(samples[i].group.label())) subset.push_back(targets[i]);
+            const std::set<std::string> heldGroups = groupsOf(folds[k], true);
+            at.push_back(simulateAt(points[k], [&](const std::string& g) { return heldGroups.count(g) > 0; }));
         } else {
-            subset = targets;
+            at.push_back(simulateAt(points[k], [](const std::string&) { return true; }));
         }
-        SubFeedback fb(feedback, static_cast<double>(k) / static_cast<double>(points.size()),
-                       static_cast<double>(k + 1) / static_cast<double>(points.size()));
-        const fitting::CalibrationStage stage =
-            fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {points[k]}, fb);
-        feedback.throwIfCancelled();
-        at.push_back(stage.runs.empty() ? std::map<std::string, double>{} : modelCellsAt(gapMap.inputs, stage.runs.front(), fdr));
     }
 
     // The held-out rows: (fold, cell) where the fold's tests make the cell.
@@ -333,20 +374,37 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
     return r;
 }
 
+bool sameHeldOutCells(const ShrinkResult& a, const ShrinkResult& b) {
+    if (a.cells.size() != b.cells.size()) return false;
+    for (std::size_t i = 0; i < a.cells.size(); ++i) {
+        const ShrinkCellRow &x = a.cells[i], &y = b.cells[i];
+        if (x.test != y.test || x.feature != y.feature || x.contrast != y.contrast || x.fold != y.fold) return false;
+    }
+    return true;
+}
+
 std::string rankRefitsAndChooseVerdict(std::vector<ShrinkResult>& refits, const fitting::EffectScreeningResult& screening,
                                        const ShrinkResult* baseOnly) {
     std::stable_sort(refits.begin(), refits.end(), [](const ShrinkResult& a, const ShrinkResult& b) {
         if (a.measured() != b.measured()) return a.measured();
         return a.measure.shrink > b.measure.shrink;
     });
+    const bool control = baseOnly && baseOnly->measured();
+    for (auto& x : refits)
+        if (control && x.measured() && sameHeldOutCells(x, *baseOnly)) {
+            x.beyondControl = fitting::compareWithControl(x.measure, baseOnly->measure);
+            x.comparedWithControl = x.beyondControl.paired;
+        }
     bool anyMeasured = false;
     for (const auto& x : refits) {
         anyMeasured = anyMeasured || x.measured();
         if (!x.measured()) continue;
+        // Beyond the control: paired over the same replicates where the two
+        // were measured on the same cells, else their intervals apart.
+        const bool beatsControl = !control || (x.comparedWithControl ? x.beyondControl.low > 0.0
+                                                                     : x.measure.low > baseOnly->measure.high);
         for (const auto& s : screening.ranking)
-            if (s.effect == x.effect && s.beatsScatter && x.measure.low > 0.0 &&
-                (!baseOnly || !baseOnly->measured() || x.measure.low > baseOnly->measure.high))
-                return x.effect;
+            if (s.effect == x.effect && s.beatsScatter && x.measure.low > 0.0 && beatsControl) return x.effect;
     }
     return anyMeasured ? std::string("none") : screening.verdict;
 }
@@ -372,9 +430,11 @@ nlohmann::json ShrinkResult::summaryJson() const {
     nlohmann::json j = {{"effect", effect.empty() ? nlohmann::json(nullptr) : nlohmann::json(effect)},
                         {"effects", effectNames},
                         {"is_verdict", isVerdict},
-                        {"method", "held out by fold (test kind, else group); per fold one Gauss-Newton step of the base "
-                                   "parameters and the effect's magnitude on the other folds' cells, then simulated; "
-                                   "Huber losses; percentile bootstrap over the lab's specimens"}};
+                        {"method", "held out by fold (moisture group, else part, else halves of each group's tests); per "
+                                   "fold Gauss-Newton steps of the base parameters and the effect's magnitude on the other "
+                                   "folds' cells (the first linearised from the screening, each further one from the cells "
+                                   "simulated at the last), then simulated on the held-out tests; Huber losses; percentile "
+                                   "bootstrap over the lab's specimens"}};
     if (!note.empty()) j["note"] = note;
     if (!measured()) return j;
     nlohmann::json f = nlohmann::json::array();
@@ -384,6 +444,12 @@ nlohmann::json ShrinkResult::summaryJson() const {
     j["refitted_model"] = foldJson(refittedModel);
     j["in_sample"] = measureJson(inSample);
     j["in_sample"]["note"] = "the refit's gap on the cells it was fitted on: not a shrink";
+    if (comparedWithControl)
+        j["beyond_control"] = {{"gain", beyondControl.gain},
+                               {"interval", {beyondControl.low, beyondControl.high}},
+                               {"bootstrap_replicates", beyondControl.replicates},
+                               {"meaning", "share of the held-out gap the control (base parameters refitted alone) "
+                                           "leaves that this refit closes, paired over the same replicates"}};
     return j;
 }
 
@@ -402,6 +468,10 @@ std::string ShrinkResult::summary() const {
       << ", shrink " << significantDigits(100.0 * measure.shrink) << " % (" << significantDigits(100.0 * measure.low)
       << " to " << significantDigits(100.0 * measure.high) << " %, bootstrap over the held-out specimens, " << measure.replicates
       << " replicates)\n";
+    if (comparedWithControl)
+        o << "  beyond the control: closes " << significantDigits(100.0 * beyondControl.gain) << " % ("
+          << significantDigits(100.0 * beyondControl.low) << " to " << significantDigits(100.0 * beyondControl.high)
+          << " %) of the held-out gap the base parameters refitted alone leave\n";
     for (const auto& f : folds)
         o << "  without " << f.heldOut << ": magnitude " << magnitudesText(f.step) << " x typical from "
           << f.step.fittedCells << " cell(s)" << (f.step.notes.empty() ? "" : "; " + f.step.notes.front()) << "\n";

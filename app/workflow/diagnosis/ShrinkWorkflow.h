@@ -58,6 +58,11 @@ struct ShrinkRunOptions {
     double falseDiscoveryRate = 0.05;
     int bootstrapReplicates = 400;
     double huberCap = 10.0;
+    // Gauss-Newton steps of each refit: the first from the screening's cells
+    // at the calibration, each further one (a chord step, the same
+    // sensitivities) from the cells simulated at the last step, on the refit's
+    // own tests. 1 = the linearised step alone.
+    int refitSteps = 2;
 };
 
 struct ShrinkFold {
@@ -83,6 +88,10 @@ struct ShrinkResult {
     std::vector<ShrinkFold> folds;
     std::vector<ShrinkCellRow> cells;   // every held-out cell, once
     fitting::ShrinkMeasure measure;
+    // Against the control, where one was measured on the same held-out
+    // cells (rankRefitsAndChooseVerdict fills it).
+    fitting::ControlComparison beyondControl;
+    bool comparedWithControl = false;
     ShrinkFold refittedModel;           // on every cell (in-sample)
     fitting::ShrinkMeasure inSample;    // its gap on every cell: NOT a shrink
     bool measured() const { return !cells.empty(); }
@@ -96,15 +105,22 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
                                   const ParameterSet& calibrated, fitting::RunPool& pool,
                                   const ShrinkRunOptions& options, Feedback& feedback);
 
+// True when the two were measured on the same held-out cells, in order.
+bool sameHeldOutCells(const ShrinkResult& a, const ShrinkResult& b);
+
 // Sorts the refitted candidates in held-out order (largest held-out shrink
 // first; one whose shrink could not be measured last) and returns the
 // verdict: the first that beats the scatter in the screening AND shrinks the
 // held-out gap, its bootstrap interval above 0 and, given the control
 // `baseOnly` (the base parameters refitted the same way without any effect),
-// above the control's interval too: the effect must add to what a refit of
-// the base alone achieves on the held-out tests. "none" when none does. Where
-// no candidate could be measured on held-out tests (a study too small to hold
-// any out), the screening's verdict stands, and the shrink's note says why.
+// beyond the control too: the effect must add to what a refit of the base
+// alone achieves on the held-out tests. Where both were measured on the same
+// cells with the same bootstrap replicates, that is the paired comparison
+// (fitting::compareWithControl: the share of the gap the control leaves that
+// the effect closes, its interval above 0); else the effect's interval must
+// lie above the control's. "none" when none does. Where no candidate could be
+// measured on held-out tests (a study too small to hold any out), the
+// screening's verdict stands, and the shrink's note says why.
 std::string rankRefitsAndChooseVerdict(std::vector<ShrinkResult>& refits, const fitting::EffectScreeningResult& screening,
                                        const ShrinkResult* baseOnly = nullptr);
 

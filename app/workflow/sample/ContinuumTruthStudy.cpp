@@ -64,6 +64,19 @@ void check(const ContinuumTruthParameters& p) {
         throw Error("continuum truth: the specimen must be longer than its grips and its span");
     if (!(p.poisson >= 0.0 && p.poisson < 0.5)) throw Error("continuum truth: Poisson's ratio must lie in [0, 0.5)");
     if (p.moistureGroups.empty()) throw Error("continuum truth: at least one moisture group");
+    if (p.tensionSpeedFactors.empty()) throw Error("continuum truth: at least one tension speed");
+    for (double f : p.tensionSpeedFactors) positive(f, "a tension speed factor");
+    if (p.effect.name != "none") (void)continuumTruthEffectRange(p.effect.name);
+}
+
+// The strain rate a test imposes on the lab's specimen (1/s), the rate
+// effect's argument: v / L_g, 6 r v / S^2 (outer fibre, three-point bending),
+// omega r / L_g.
+double strainRateOf(const ContinuumTruthParameters& p, TestKind kind, double xRate) {
+    const double Lg = p.length_mm - 2.0 * p.grip_mm;
+    if (kind == TestKind::Tension) return xRate / Lg;
+    if (kind == TestKind::Bending) return 6.0 * p.radius_mm * xRate / (p.span_mm * p.span_mm);
+    return xRate * kPi / 180.0 * p.radius_mm / Lg;
 }
 
 }  // namespace
@@ -87,30 +100,53 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
     std::uint64_t index = 0;
     const int perGroup = p.tensionPerGroup + p.bendingPerGroup + 2 * p.torsionPerGroupAndDirection;
     const int total = perGroup * static_cast<int>(p.moistureGroups.size());
-    auto add = [&](TestKind kind, const std::string& group, TwistDirection dir, int rep) {
+    const double groupCount = static_cast<double>(p.moistureGroups.size());
+    auto add = [&](TestKind kind, const std::string& group, double groupPosition, TwistDirection dir, int rep) {
         SampleRandom rnd = SampleRandom::stream(p.seed, index++);
         const double r = p.radius_mm * rnd.lognormalFactor(p.radiusScatterCv);
         const double E = p.youngs_MPa * rnd.lognormalFactor(p.modulusScatterCv);
         const double sigma = p.tensileStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
         const double tau = p.shearStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
-        const Mechanics m = mechanicsOf(p, kind, r, E, sigma, tau);
+        Mechanics m = mechanicsOf(p, kind, r, E, sigma, tau);
+        const bool torsion = kind == TestKind::Torsion;
+        const double speedFactor =
+            kind == TestKind::Tension ? p.tensionSpeedFactors[static_cast<std::size_t>(rep - 1) % p.tensionSpeedFactors.size()] : 1.0;
+        const double xRate = kind == TestKind::Tension   ? p.tensionRate_mm_per_s * speedFactor
+                             : kind == TestKind::Bending ? p.bendingRate_mm_per_s
+                                                         : p.torsionRate_deg_per_min / 60.0;
+        TruthTestConditions conditions;
+        conditions.kind = kind;
+        conditions.direction = dir;
+        conditions.groupPosition = groupPosition;
+        conditions.strainRate_per_s = strainRateOf(p, kind, xRate);
+        conditions.freeLengthFraction = (p.length_mm - 2.0 * p.grip_mm) / p.length_mm;
+        conditions.spanFraction = p.span_mm / p.length_mm;
+        const TruthAdjustment adjust = truthAdjustment(p.effect, conditions);
+        m.slope *= adjust.slopeFactor;
+        m.peak *= adjust.peakFactor;
+        if (adjust.gripShare > 0.0) {
+            // The grips are the lab's, not the specimen's: one compliance per
+            // kind, the share m of the nominal specimen's stiffness.
+            const double nominal = mechanicsOf(p, kind, p.radius_mm, p.youngs_MPa, p.tensileStrength_MPa,
+                                               p.shearStrength_MPa).slope * adjust.slopeFactor;
+            const double compliance = adjust.gripShare / ((1.0 - adjust.gripShare) * nominal);
+            m.slope = 1.0 / (1.0 / m.slope + compliance);
+        }
         Specimen s;
         const char* tag = kind == TestKind::Tension ? "T" : kind == TestKind::Bending ? "B" : dir == TwistDirection::Left ? "L" : "R";
         s.id = "spec-" + group + "-" + tag + "-" + std::to_string(rep);
         s.part = "whole";
         s.moistureGroup = group;
+        s.moisturePct = 60.0 + 20.0 * groupPosition;
         s.direction = dir;
         s.length_m = p.length_mm * 1e-3;
         SampleCurveShape shape;
-        const bool torsion = kind == TestKind::Torsion;
         shape.slope = torsion ? m.slope * kPi / 180.0 : m.slope;  // per degree for torsion
         shape.peak = m.peak;
-        shape.linearFraction = rnd.uniform(0.9, 0.95);  // brittle: linear nearly to the peak
+        shape.linearFraction = std::max(0.3, rnd.uniform(0.9, 0.95) - adjust.linearFractionShift);  // brittle: linear nearly to the peak
         shape.saturationUnits = rnd.uniform(1.0, 1.5);
-        shape.sharpDrop = true;
-        const double xRate = kind == TestKind::Tension   ? p.tensionRate_mm_per_s
-                             : kind == TestKind::Bending ? p.bendingRate_mm_per_s
-                                                         : p.torsionRate_deg_per_min / 60.0;
+        shape.sharpDrop = !adjust.gradualDrop;
+        shape.toe = adjust.toeOfPeakPosition * m.peak / shape.slope;
         const double rateHz = kind == TestKind::Bending ? pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300)
                                                         : pickSampleRate(shape.peakPosition(), xRate, {10, 20, 25, 50}, 300);
         SampledCurve curve = sampleCurve(shape, xRate, rateHz, p.noiseFraction * m.peak, torsion ? 3 : 4, 4, rnd);
@@ -128,6 +164,9 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
         if (kind == TestKind::Bending) t.span_m = p.span_mm * 1e-3;
         else t.grip_m = p.grip_mm * 1e-3;
         tests.push_back({{"test_id", t.id},
+                         {"speed_factor", speedFactor},
+                         {"effect_slope_factor", adjust.slopeFactor},
+                         {"effect_peak_factor", adjust.peakFactor},
                          {"kind", toString(kind)},
                          {"moisture_group", group},
                          {"direction", toString(dir)},
@@ -143,11 +182,13 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
         out.curves.push_back(std::move(curve));
         feedback.setProgress(static_cast<double>(study.tests.size()) / total);
     };
-    for (const auto& g : p.moistureGroups) {
-        for (int i = 1; i <= p.tensionPerGroup; ++i) add(TestKind::Tension, g, TwistDirection::None, i);
-        for (int i = 1; i <= p.bendingPerGroup; ++i) add(TestKind::Bending, g, TwistDirection::None, i);
-        for (int i = 1; i <= p.torsionPerGroupAndDirection; ++i) add(TestKind::Torsion, g, TwistDirection::Left, i);
-        for (int i = 1; i <= p.torsionPerGroupAndDirection; ++i) add(TestKind::Torsion, g, TwistDirection::Right, i);
+    for (std::size_t gi = 0; gi < p.moistureGroups.size(); ++gi) {
+        const std::string& g = p.moistureGroups[gi];
+        const double pos = groupCount > 1 ? static_cast<double>(gi) / (groupCount - 1.0) : 0.5;
+        for (int i = 1; i <= p.tensionPerGroup; ++i) add(TestKind::Tension, g, pos, TwistDirection::None, i);
+        for (int i = 1; i <= p.bendingPerGroup; ++i) add(TestKind::Bending, g, pos, TwistDirection::None, i);
+        for (int i = 1; i <= p.torsionPerGroupAndDirection; ++i) add(TestKind::Torsion, g, pos, TwistDirection::Left, i);
+        for (int i = 1; i <= p.torsionPerGroupAndDirection; ++i) add(TestKind::Torsion, g, pos, TwistDirection::Right, i);
         feedback.throwIfCancelled();
     }
     if (p.sectionImage) {
@@ -170,7 +211,10 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
           {"tensile_strength_MPa", p.tensileStrength_MPa}, {"shear_strength_MPa", p.shearStrength_MPa},
           {"span_mm", p.span_mm}, {"grip_mm", p.grip_mm}, {"modulus_scatter_cv", p.modulusScatterCv},
           {"strength_scatter_cv", p.strengthScatterCv}, {"radius_scatter_cv", p.radiusScatterCv},
-          {"noise_fraction", p.noiseFraction}}},
+          {"noise_fraction", p.noiseFraction}, {"tension_speed_factors", p.tensionSpeedFactors}}},
+        {"effect", {{"name", p.effect.name}, {"magnitude", p.effect.magnitude},
+                    {"meaning", p.effect.name == "none" ? "" : continuumTruthEffectRange(p.effect.name).meaning},
+                    {"model", "app/workflow/sample/ContinuumTruthEffect.h"}}},
         {"tests", tests}};
     for (TestKind k : {TestKind::Tension, TestKind::Bending, TestKind::Torsion})
         out.groundTruth["nominal"][toString(k)] = continuumTruthFeatures(p, k);
@@ -189,18 +233,24 @@ void writeContinuumTruthStudy(ContinuumTruthStudy& s, const ContinuumTruthParame
     }
     if (p.sectionImage) {
         // A binary mask of the nominal disc, its radius 300 px, with the
-        // scale in a Hitachi sidecar (PixelSize in nm).
-        const int size = 800;
+        // scale in a Hitachi sidecar (PixelSize in nm); with section_shape
+        // the ellipse of the same area, its major axis horizontal.
         const double pixel_mm = p.radius_mm / 300.0;
+        double a_px = 300.0, b_px = 300.0;
+        if (p.effect.name == "section_shape") ellipseSemiAxes(300.0, p.effect.magnitude, a_px, b_px);
+        const int size = static_cast<int>(2.0 * a_px + 200.0);
         cv::Mat img(size, size, CV_8U, cv::Scalar(0));
-        cv::circle(img, {size / 2, size / 2}, 300, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+        if (a_px == b_px) cv::circle(img, {size / 2, size / 2}, 300, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+        else
+            cv::ellipse(img, {size / 2, size / 2}, cv::Size(static_cast<int>(std::lround(a_px)), static_cast<int>(std::lround(b_px))),
+                        0.0, 0.0, 360.0, cv::Scalar(255), cv::FILLED, cv::LINE_8);
         std::filesystem::create_directories(folder / "images", ec);
         std::vector<unsigned char> png;
         if (!cv::imencode(".png", img, png)) throw Error("could not encode the section image");
         writeFileAtomically(folder / "images" / "section.png", std::string(png.begin(), png.end()));
         writeFileAtomically(folder / "images" / "section.txt",
                             imaging::makeHitachiSidecar("section.png", img.size(), pixel_mm * 1e6, "continuum truth"));
-        s.groundTruth["image"] = {{"file", "images/section.png"}, {"radius_px", 300}, {"pixel_size_mm", pixel_mm},
+        s.groundTruth["image"] = {{"file", "images/section.png"}, {"radius_px", 300}, {"semi_axes_px", {a_px, b_px}}, {"pixel_size_mm", pixel_mm},
                                   {"area_mm2", kPi * p.radius_mm * p.radius_mm}};
     }
     writeFileAtomically(folder / "ground_truth.json", s.groundTruth.dump(1) + "\n");

@@ -13,6 +13,10 @@
 // section image is a binary disc mask (a uniform interior: no bundles to see)
 // with a Hitachi sidecar giving its scale, so the model's geometry must come
 // from the image. What every curve was built from goes to ground_truth.json.
+// Optionally one effect of the diagnosis catalogue is added, in closed form
+// (ContinuumTruthEffect.h), for `petiolab gap-benchmark`. The moisture groups
+// carry a moisture content, 60 % to 80 % in their order; tension tests can
+// alternate between speeds (tensionSpeedFactors, on tensionRate_mm_per_s).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -20,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/workflow/sample/ContinuumTruthEffect.h"
 #include "app/workflow/sample/SampleCurveShape.h"
 #include "core/Feedback.h"
 #include "core/Study.h"
@@ -47,7 +52,9 @@ struct ContinuumTruthParameters {
     double tensionRate_mm_per_s = 0.05;
     double bendingRate_mm_per_s = 5.0;
     double torsionRate_deg_per_min = 360.0;
+    std::vector<double> tensionSpeedFactors{1.0};  // test i of a group at factor [i mod size]
     bool sectionImage = true;
+    ContinuumTruthEffect effect;                    // none by default
 };
 
 struct ContinuumTruthStudy {
