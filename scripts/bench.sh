@@ -3,12 +3,22 @@
 # asserted. Peers for the DEM comparison (LAMMPS, Yade) are used when installed
 # from Debian packages (apt-get install lammps yade); absent peers are reported.
 # Usage: scripts/bench.sh [--quick]
+#        scripts/bench.sh --gap [CASES]   the blind gap benchmark alone (issue 13),
+#        resumable: each case is a calibration and a diagnosis at coarse (about
+#        20 min on 2 cores), so 30 cases take hours; run it again to go on.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 threads="$(nproc)"
 quick="${1:-}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPETIOLAB_BUILD_GUI=OFF >/dev/null
+if [ "$quick" = "--gap" ]; then
+  cmake --build "$build" --target petiolab --parallel "$threads"
+  # The whole catalogue, 3 cases per effect and 6 effect-free for 30 cases.
+  (cd "$root" && "$build/bin/petiolab" gap-benchmark --cases "${2:-30}" --seed 1 --preset coarse \
+     --out "$build/gap-benchmark-seed1")
+  exit 0
+fi
 # --- DEM (sim/) ---
 cmake --build "$build" --target dem_throughput_bench dem_bending_bench calibration_bench diagnosis_bench --parallel "$threads"
 # Runs LAMMPS and Yade (scripts/bench_yade_beam.py) itself and prints the ratios.

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -24,7 +25,8 @@ DiagnosisPage::DiagnosisPage(StudyDocument& doc, JobManager& jobs, QWidget* pare
     : QWidget(parent), doc_(doc), jobs_(jobs), status_(new QLabel), verdict_(new QLabel),
       run_(new QPushButton(tr("Run diagnosis"))), preset_(new QComboBox), tabs_(new QTabWidget),
       heatMap_(new QCustomPlot), ranking_(new QTableWidget), limits_(new QTableWidget), shrinkPlot_(new QCustomPlot),
-      shrink_(new QTableWidget), shrinkText_(new QLabel), summary_(new QPlainTextEdit) {
+      shrink_(new QTableWidget), shrinkText_(new QLabel), curvePick_(new QComboBox), curvesPlot_(new QCustomPlot),
+      summary_(new QPlainTextEdit) {
     setObjectName("DiagnosisPage");
     status_->setObjectName("diagnosisStatus");
     status_->setWordWrap(true);
@@ -42,6 +44,8 @@ DiagnosisPage::DiagnosisPage(StudyDocument& doc, JobManager& jobs, QWidget* pare
     shrink_->setObjectName("shrinkTable");
     shrinkText_->setObjectName("shrinkText");
     shrinkText_->setWordWrap(true);
+    curvePick_->setObjectName("heldOutCurvePicker");
+    curvesPlot_->setObjectName("heldOutCurvesPlot");
     for (QTableWidget* t : {ranking_, limits_, shrink_}) t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     summary_->setReadOnly(true);
     summary_->setObjectName("diagnosisSummary");
@@ -66,9 +70,19 @@ DiagnosisPage::DiagnosisPage(StudyDocument& doc, JobManager& jobs, QWidget* pare
         l->addWidget(shrinkPlot_, 2);
         l->addWidget(shrink_, 1);
     }
+    auto* curvesPage = new QWidget;
+    {
+        auto* l = new QVBoxLayout(curvesPage);
+        auto* pick = new QHBoxLayout;
+        pick->addWidget(new QLabel(tr("Held-out group:")));
+        pick->addWidget(curvePick_, 1);
+        l->addLayout(pick);
+        l->addWidget(curvesPlot_, 1);
+    }
     tabs_->addTab(heatMap_, tr("Gap map"));
     tabs_->addTab(rankingPage, tr("Effects"));
     tabs_->addTab(shrinkPage, tr("Shrink"));
+    tabs_->addTab(curvesPage, tr("Curves"));
     tabs_->addTab(summary_, tr("Summary"));
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(bar);
@@ -76,6 +90,7 @@ DiagnosisPage::DiagnosisPage(StudyDocument& doc, JobManager& jobs, QWidget* pare
     layout->addWidget(tabs_, 1);
 
     connect(run_, &QPushButton::clicked, this, [this] { startDiagnosis(); });
+    connect(curvePick_, &QComboBox::currentIndexChanged, this, &DiagnosisPage::showHeldOutCurve);
     connect(&doc_, &StudyDocument::studyOpened, this, &DiagnosisPage::onStudyOpened);
     connect(&jobs_, &JobManager::jobFinished, this, [this](int id) {
         if (id != job_) return;
@@ -89,6 +104,7 @@ DiagnosisPage::DiagnosisPage(StudyDocument& doc, JobManager& jobs, QWidget* pare
     });
     heatMapItems_ = drawGapHeatMap(*heatMap_, nlohmann::json::object(), "Gap map");
     shrinkItems_ = drawShrinkFigure(*shrinkPlot_, nlohmann::json::object(), "Held-out shrink");
+    curveItems_ = drawHeldOutCurves(*curvesPlot_, nlohmann::json::object());
     status_->setText(tr("Open a calibrated study and run the diagnosis (or `petiolab diagnose STUDY`)."));
 }
 
@@ -105,6 +121,8 @@ void DiagnosisPage::onStudyOpened() {
     fillTable(*limits_, ReportTable{});
     fillTable(*shrink_, ReportTable{});
     shrinkText_->clear();
+    curvePick_->clear();
+    curveItems_ = drawHeldOutCurves(*curvesPlot_, nlohmann::json::object());
     summary_->clear();
     heatMapItems_ = drawGapHeatMap(*heatMap_, nlohmann::json::object(), "Gap map");
     shrinkItems_ = drawShrinkFigure(*shrinkPlot_, nlohmann::json::object(), "Held-out shrink");
@@ -177,10 +195,24 @@ void DiagnosisPage::showDiagnosis(nlohmann::json d) {
     shrinkItems_ = drawShrinkFigure(*shrinkPlot_, r, "Held-out shrink");
     fillTable(*shrink_, diagnosisShrinkTable(r));
     shrinkText_->setText(QString::fromStdString(diagnosisShrinkSentence(r)));
+    {
+        const QSignalBlocker quiet(curvePick_);  // one draw below, not one per item
+        curvePick_->clear();
+        for (const auto& e : r.value("held_out_curves", nlohmann::json::array()))
+            curvePick_->addItem(QString::fromStdString(heldOutCurveLabel(e)));
+    }
+    showHeldOutCurve(curvePick_->count() > 0 ? 0 : -1);
     std::string text = "verdict: " + r.value("verdict", std::string("none")) + "\n" +
                        r.value("ranking_method", std::string()) + "\n";
     for (const auto& w : r.value("warnings", nlohmann::json::array())) text += "warning: " + w.get<std::string>() + "\n";
     summary_->setPlainText(QString::fromStdString(text));
+}
+
+void DiagnosisPage::showHeldOutCurve(int index) {
+    const nlohmann::json curves =
+        diagnosis_ ? diagnosis_->value("held_out_curves", nlohmann::json::array()) : nlohmann::json::array();
+    const bool valid = curves.is_array() && index >= 0 && static_cast<std::size_t>(index) < curves.size();
+    curveItems_ = drawHeldOutCurves(*curvesPlot_, valid ? curves[static_cast<std::size_t>(index)] : nlohmann::json::object());
 }
 
 }  // namespace petiolab::app

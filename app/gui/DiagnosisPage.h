@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/report/GapHeatMapFigure.h"
+#include "app/report/HeldOutCurvesFigure.h"
 #include "app/report/ShrinkFigure.h"
 #include "app/workflow/diagnosis/DiagnosisWorkflow.h"
 
@@ -59,10 +60,14 @@ public:
     const ShrinkFigureItems& shrinkItems() const { return shrinkItems_; }
     QTableWidget* shrinkTable() const { return shrink_; }
     QLabel* shrinkLabel() const { return shrinkText_; }
+    QComboBox* curvePicker() const { return curvePick_; }
+    QCustomPlot* curvesPlot() const { return curvesPlot_; }
+    const HeldOutCurveItems& curveItems() const { return curveItems_; }
     QPlainTextEdit* summaryView() const { return summary_; }
 
 private:
     void onStudyOpened();
+    void showHeldOutCurve(int index);
 
     StudyDocument& doc_;
     JobManager& jobs_;
@@ -85,6 +90,9 @@ private:
     ShrinkFigureItems shrinkItems_;
     QTableWidget* shrink_;
     QLabel* shrinkText_;
+    QComboBox* curvePick_;
+    QCustomPlot* curvesPlot_;
+    HeldOutCurveItems curveItems_;
     QPlainTextEdit* summary_;
 };
 

@@ -1,8 +1,10 @@
 #include "app/report/DiagnosisReport.h"
 
 #include <cmath>
+#include <set>
 
 #include "app/report/GapHeatMapFigure.h"
+#include "app/report/HeldOutCurvesFigure.h"
 #include "app/report/ShrinkFigure.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -146,6 +148,14 @@ void addDiagnosisSection(ReportDocument& doc, const nlohmann::json& d) {
                    [d](QCustomPlot& plot) { drawShrinkFigure(plot, d, "Held-out shrink"); }, 900, 640);
         doc.table(diagnosisShrinkTable(d));
     }
+    // One held-out group per test kind: the lab's curve, the calibrated
+    // model's and the model refitted with the effect without that group.
+    std::set<std::string> kinds;
+    for (const auto& e : d.value("held_out_curves", nlohmann::json::array()))
+        if (e.is_object() && kinds.insert(e.value("kind", std::string())).second)
+            doc.figure("Held-out " + e.value("kind", std::string("test")) + ": " + heldOutCurveLabel(e) +
+                           ", measured vs calibrated vs refitted with " + e.value("effect", std::string("the effect")),
+                       [e](QCustomPlot& plot) { drawHeldOutCurves(plot, e); }, 900, 560);
     doc.table(diagnosisLimitsTable(d));
 }
 

@@ -394,8 +394,9 @@ CalibrationStage runAt(RunPool& pool, const ParameterSet& parameters, const std:
 
 CalibrationStage evaluateAtOneSeed(RunPool& pool, const ParameterSet& base, const std::vector<CalibrationTarget>& targets,
                                    const std::string& preset, std::uint64_t seed, int stageId,
-                                   const std::vector<std::map<std::string, double>>& points, Feedback& feedback) {
-    return evaluate(pool, base, targets, preset, 1, seed, stageId, points, {}, feedback, nullptr, true, 1, true);
+                                   const std::vector<std::map<std::string, double>>& points, Feedback& feedback,
+                                   std::vector<SimulationResult>* runs) {
+    return evaluate(pool, base, targets, preset, 1, seed, stageId, points, {}, feedback, runs, true, 1, true);
 }
 
 CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feedback& feedback) {

@@ -110,10 +110,12 @@ CalibrationResult calibrate(RunPool& pool, const CalibrationParams& params, Feed
 // Runs every target's test at each of `points` (factor values over `base`),
 // one replicate, all with one seed (so differences between the points are the
 // parameters', not the packing's: finite differences); values NaN where a run
-// gives none.
+// gives none. `runs` (optional) receives every run, point by point, one per
+// distinct test in the targets' order.
 CalibrationStage evaluateAtOneSeed(RunPool& pool, const ParameterSet& base, const std::vector<CalibrationTarget>& targets,
                                    const std::string& preset, std::uint64_t seed, int stageId,
-                                   const std::vector<std::map<std::string, double>>& points, Feedback& feedback);
+                                   const std::vector<std::map<std::string, double>>& points, Feedback& feedback,
+                                   std::vector<SimulationResult>* runs = nullptr);
 
 // Runs every target's test at `parameters` with the replicates' seeds and
 // returns the stage (one StageRun per replicate), for confirmation and

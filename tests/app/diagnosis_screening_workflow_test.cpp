@@ -138,6 +138,26 @@ TEST(DiagnosisWorkflow, TensionGripsAreFoundAtTheirMagnitude) {
             EXPECT_LT(std::abs(c.zAfter), std::abs(c.zBefore)) << c.test;
             EXPECT_LT(std::abs(c.zAfter), 3.0) << c.test;
         }
+    // The curves of the held-out groups, one per kind, direction and fold (3
+    // moisture groups x tension, bending, left and right torsion): the tension curve with the grips is as soft as the
+    // lab's, the calibrated model's stiffer (secants at a third of the peak;
+    // the lab's curve is one specimen's, with its own scatter of about 8 %).
+    ASSERT_EQ(r.shrink.curves.size(), 12u);
+    const auto secant = [](const Curve& c) {
+        double peak = 0;
+        for (double y : c.y) peak = std::max(peak, std::abs(y));
+        for (std::size_t i = 0; i < c.size(); ++i)
+            if (std::abs(c.y[i]) >= peak / 3 && std::abs(c.x[i]) > 0) return std::abs(c.y[i] / c.x[i]);
+        return 0.0;
+    };
+    for (const auto& c : r.shrink.curves) {
+        if (c.kind != TestKind::Tension) continue;
+        ASSERT_FALSE(c.measured.empty()) << c.group;
+        const double lab = secant(c.measured);
+        EXPECT_LT(std::abs(secant(c.withEffect) / lab - 1), std::abs(secant(c.baseline) / lab - 1)) << c.group;
+        EXPECT_LT(secant(c.withEffect), 0.85 * secant(c.baseline)) << c.group;
+    }
+    EXPECT_EQ(r.toJson().at("held_out_curves").size(), 12u);
     fs::remove_all(study.folder);
 }
 

@@ -4,8 +4,10 @@
 // is helical_fibres, the heat map has one row per group and contrast and one
 // column per compared phase, its crosses are the cells diagnosis.json calls
 // discrepant, the shrink tab has a pair of bars and a row per held-out cell,
-// a window opened afterwards shows the same from the file, and so does the
-// exported report.
+// the curves tab overlays each held-out group's lab curve with the
+// calibrated and the refitted model's (the left torsion refitted with the
+// fibres carries more torque than the calibrated model), a window opened
+// afterwards shows the same from the file, and so does the exported report.
 // Without a calibrated model the page refuses to start and says why.
 #include <QtTest>
 
@@ -89,7 +91,9 @@ private slots:
             discrepant += c["discrepant"].get<bool>();
         }
         const GapHeatMapItems& items = page->heatMapItems();
-        QCOMPARE(items.rows.size(), std::size_t{12 + 3});  // 12 groups, 3 left/right contrasts
+        // 12 groups, 3 left/right contrasts, 4 trends across the moisture groups
+        // (tension, bending, left and right torsion; the truth records 60, 70, 80 %)
+        QCOMPARE(items.rows.size(), std::size_t{12 + 3 + 4});
         QCOMPARE(items.columns, (std::vector<std::string>{"slope", "peak"}));
         QCOMPARE(items.cells, withT);
         QCOMPARE(items.crosses, discrepant);
@@ -106,6 +110,33 @@ private slots:
         QCOMPARE(static_cast<std::size_t>(page->shrinkTable()->rowCount()), heldOut);
         QVERIFY(page->shrinkLabel()->text().contains("With helical_fibres (the verdict)"));
         QVERIFY(page->shrinkLabel()->text().contains("bootstrap"));
+        // The held-out curves: one entry per fold and kind, three curves each.
+        const std::size_t curves = file["held_out_curves"].size();
+        QVERIFY(curves >= 3);
+        QCOMPARE(static_cast<std::size_t>(page->curvePicker()->count()), curves);
+        bool sawLeft = false, sawRight = false;
+        for (int i = 0; i < page->curvePicker()->count(); ++i) {
+            page->curvePicker()->setCurrentIndex(i);
+            const HeldOutCurveItems& c = page->curveItems();
+            QVERIFY(c.measured && c.baseline && c.withEffect);
+            QVERIFY(c.withEffect->data()->size() > 10);
+            const QString label = page->curvePicker()->currentText();
+            if (!label.startsWith("torsion")) continue;
+            auto peak = [](QCPGraph* g) {
+                double m = 0;
+                for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) m = std::max(m, it->value);
+                return m;
+            };
+            // The fibres' extra torque on the left, none on the right.
+            if (label.contains("left")) {
+                sawLeft = true;
+                QVERIFY(peak(c.withEffect) > 1.1 * peak(c.baseline));
+            } else {
+                sawRight = true;
+                QVERIFY(std::abs(peak(c.withEffect) / peak(c.baseline) - 1.0) < 0.1);
+            }
+        }
+        QVERIFY(sawLeft && sawRight);
 
         auto again = makeWindow();
         QVERIFY(again->openStudy(dir));
@@ -125,6 +156,7 @@ private slots:
         QVERIFY(html.find("Held-out shrink with helical_fibres") != std::string::npos);
         QVERIFY(html.find("a shrink of") != std::string::npos);
         QVERIFY(html.find("Held-out shrink: each held-out cell") != std::string::npos);
+        QVERIFY(html.find("measured vs calibrated vs refitted with helical_fibres") != std::string::npos);
     }
 };
 

@@ -299,6 +299,7 @@ nlohmann::json DiagnosisResult::toJson() const {
             {"not_testable", notTestable},
             {"shrink", shrink.rowsJson()},
             {"shrink_summary", shrink.summaryJson()},
+            {"held_out_curves", shrink.curvesJson()},
             {"shrink_control", baseOnly.measured() ? baseOnly.summaryJson() : nlohmann::json(nullptr)},
             {"shrink_pair", pairShrink.measured() ? nlohmann::json{{"summary", pairShrink.summaryJson()},
                                                                    {"rows", pairShrink.rowsJson()}}

@@ -221,7 +221,8 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
     const std::vector<fitting::CalibrationTarget>& targets = gapMap.inputs.targets;
     int simulations = 0;
     const int totalSimulations = static_cast<int>(folds.size() + 1) * std::max(1, o.refitSteps);
-    auto simulateAt = [&](const std::map<std::string, double>& point, const std::function<bool(const std::string&)>& inGroup) {
+    auto simulateAt = [&](const std::map<std::string, double>& point, const std::function<bool(const std::string&)>& inGroup,
+                          std::vector<SimulationResult>* runs = nullptr) {
         std::vector<fitting::CalibrationTarget> subset;
         for (std::size_t i = 0; i < targets.size(); ++i)
             if (inGroup(samples[i].group.label())) subset.push_back(targets[i]);
@@ -229,7 +230,7 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
                        static_cast<double>(simulations + 1) / totalSimulations);
         ++simulations;
         const fitting::CalibrationStage stage =
-            fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {point}, fb);
+            fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {point}, fb, runs);
         feedback.throwIfCancelled();
         return stage.runs.empty() ? std::map<std::string, double>{} : modelCellsAt(gapMap.inputs, stage.runs.front(), fdr);
     };
@@ -297,7 +298,38 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
     for (std::size_t k = 0; k < points.size(); ++k) {
         if (k < folds.size()) {
             const std::set<std::string> heldGroups = groupsOf(folds[k], true);
-            at.push_back(simulateAt(points[k], [&](const std::string& g) { return heldGroups.count(g) > 0; }));
+            const auto inHeld = [&heldGroups](const std::string& g) { return heldGroups.count(g) > 0; };
+            std::vector<SimulationResult> runs;
+            at.push_back(simulateAt(points[k], inHeld, &runs));
+            // The curves of the first held-out group of each kind (and twist
+            // direction), beside the
+            // calibrated model's at the same seed (the screening's runs: from
+            // the cache where there is one).
+            std::vector<fitting::CalibrationTarget> subset;
+            for (std::size_t i = 0; i < targets.size(); ++i)
+                if (inHeld(samples[i].group.label())) subset.push_back(targets[i]);
+            std::vector<SimulationResult> baseline;
+            NullFeedback quiet;
+            fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {{}}, quiet, &baseline);
+            std::vector<std::string> tests;  // one per distinct group, in the runs' order
+            for (const auto& t : subset)
+                if (std::find(tests.begin(), tests.end(), t.test) == tests.end()) tests.push_back(t.test);
+            std::set<std::pair<TestKind, TwistDirection>> shown;
+            for (std::size_t j = 0; j < tests.size() && j < runs.size() && j < baseline.size(); ++j) {
+                const fitting::CalibrationTarget* first = nullptr;
+                for (const auto& t : subset)
+                    if (t.test == tests[j] && !first) first = &t;
+                const TestKind kind = first->request.protocol.kind;
+                if (!shown.insert({kind, first->request.protocol.direction}).second) continue;
+                HeldOutCurve c;
+                c.group = tests[j];
+                c.fold = folds[k].name;
+                c.kind = kind;
+                if (first->measuredCurve) c.measured = *first->measuredCurve;
+                c.baseline = baseline[j].curve;
+                c.withEffect = runs[j].curve;
+                r.curves.push_back(std::move(c));
+            }
         } else {
             at.push_back(simulateAt(points[k], [](const std::string&) { return true; }));
         }
@@ -424,6 +456,30 @@ nlohmann::json ShrinkResult::rowsJson() const {
                         {"held_out", true},
                         {"fold", c.fold}});
     return rows;
+}
+
+nlohmann::json ShrinkResult::curvesJson() const {
+    // At most 200 points a curve: enough to see, small enough for diagnosis.json.
+    auto thin = [](const Curve& c) {
+        nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+        const std::size_t n = c.size(), step = std::max<std::size_t>(1, (n + 199) / 200);
+        for (std::size_t i = 0; i < n; i += step) {
+            x.push_back(std::abs(c.x[i]));
+            y.push_back(std::abs(c.y[i]));
+        }
+        return nlohmann::json{{"x_si", x}, {"y_si", y}};
+    };
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& c : curves)
+        out.push_back({{"group", c.group},
+                       {"fold", c.fold},
+                       {"kind", toString(c.kind)},
+                       {"effect", effect},
+                       {"measured", thin(c.measured)},
+                       {"baseline", thin(c.baseline)},
+                       {"with_effect", thin(c.withEffect)},
+                       {"units", "SI: m or rad; N or N m (magnitudes)"}});
+    return out;
 }
 
 nlohmann::json ShrinkResult::summaryJson() const {

@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/workflow/diagnosis/GapMapWorkflow.h"
+#include "core/Curve.h"
 #include "fitting/diagnosis/EffectRefit.h"
 #include "fitting/diagnosis/EffectScreening.h"
 #include "fitting/diagnosis/HeldOutShrink.h"
@@ -79,6 +80,18 @@ struct ShrinkCellRow {
     double zBefore = 0.0, zAfter = 0.0;      // over the cell's standard error
 };
 
+// A held-out test group's curves: the lab's (the group's first test), the
+// calibrated model's and the refitted model's with the effect, both at the
+// screening's seed, in SI.
+struct HeldOutCurve {
+    std::string group;  // the group's label
+    std::string fold;
+    TestKind kind = TestKind::Tension;
+    Curve measured;     // empty when the group's tests have no curve
+    Curve baseline;
+    Curve withEffect;
+};
+
 struct ShrinkResult {
     std::string effect;        // empty: none measured (note says why); "a + b" for two together
     std::vector<std::string> effectNames;  // the catalogue's names refitted
@@ -87,6 +100,11 @@ struct ShrinkResult {
     std::string note;
     std::vector<ShrinkFold> folds;
     std::vector<ShrinkCellRow> cells;   // every held-out cell, once
+    // Per fold, the first held-out group of each test kind and twist
+    // direction (diagnosis.json
+    // "held_out_curves": what the Diagnosis page and the report overlay).
+    std::vector<HeldOutCurve> curves;
+    nlohmann::json curvesJson() const;
     fitting::ShrinkMeasure measure;
     // Against the control, where one was measured on the same held-out
     // cells (rankRefitsAndChooseVerdict fills it).
