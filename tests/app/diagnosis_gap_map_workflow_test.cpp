@@ -79,9 +79,11 @@ TEST(GapMapWorkflow, AModelOfTheTruthsOwnMechanicsLeavesNoGap) {
         const Study study = truthStudy("plain", 1.0, seed);
         const GapMapWorkflowResult r = gapMapOf(study);
         // tension, bending x 3 moisture groups; torsion x 3 x 2 directions;
-        // slope and peak each, and the left/right contrasts of torsion.
+        // slope and peak each, the left/right contrasts of torsion, and the
+        // trend across the moisture groups (recorded 60, 70, 80 %) of tension,
+        // bending and each torsion direction.
         EXPECT_EQ(r.groups.size(), 12u);
-        EXPECT_EQ(r.map.tested, 12 * 2 + 3 * 2);
+        EXPECT_EQ(r.map.tested, 12 * 2 + 3 * 2 + 4 * 2);
         studiesWithAnAlarm += r.map.discrepant > 0;
         if (r.map.discrepant > 0) std::cout << "seed " << seed << ": " << r.summary;
         if (seed == 1) {
