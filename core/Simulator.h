@@ -38,6 +38,9 @@ struct SimulationProtocol {
     // (fitting::LabFeatureSimulator does it). 1 = the extent is final, e.g.
     // for runs meant to stay elastic.
     double extendUntilPeak = 1.0;
+    // The specimen's own record: its moisture content (%) as tested; < 0 =
+    // not recorded. Only an effect of moisture reads it.
+    double moisturePct = -1.0;
 };
 
 struct SimulationRequest {

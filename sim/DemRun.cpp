@@ -36,6 +36,7 @@ Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, 
     // The lab's test, as it ran (effects of the loading conditions read it).
     RunConditions conditions;
     conditions.kind = protocol.kind;
+    conditions.moisturePct = protocol.moisturePct;
     const double labRate = protocol.rateSi > 0 ? protocol.rateSi : VirtualTestOptions::defaultLabRate(protocol.kind);
     {
         const double radius = geometry.radius_m > 0 ? geometry.radius_m : std::sqrt(sectionFor(geometry)->area() / std::numbers::pi);

@@ -83,6 +83,7 @@ std::string runKeyText(const SimulationRequest& q, const std::string& solverVers
     // Only when given, so the keys of runs from before grips were recorded stay valid.
     if (q.protocol.grip_m > 0.0) j["protocol"]["grip_m"] = q.protocol.grip_m;
     if (q.protocol.extendUntilPeak > 1.0) j["protocol"]["extend_until_peak"] = q.protocol.extendUntilPeak;
+    if (q.protocol.moisturePct >= 0.0) j["protocol"]["moisture_pct"] = q.protocol.moisturePct;
     j["seed"] = q.seed;
     j["preset"] = q.preset;
     return j.dump();  // std::map keys: sorted, so the text is canonical

@@ -5,6 +5,7 @@
 #include "core/Error.h"
 #include "sim/effects/AxialGradientEffect.h"
 #include "sim/effects/GripComplianceEffect.h"
+#include "sim/effects/MoistureEffect.h"
 #include "sim/effects/RateEffect.h"
 #include "sim/effects/ShellCoreEffect.h"
 #include "sim/effects/StrengthScatterEffect.h"
@@ -32,7 +33,8 @@ struct Registered {
 // (tension about 2 N/mm, torsion about 3e-3 N m/rad) the grip compliances
 // below take 15 to 20 % off the clamped slopes; a coefficient of variation
 // of 0.23 (Weibull modulus 5) is a wide scatter of bond strengths; n = 0.05
-// changes a response by 12 % per decade of speed.
+// changes a response by 12 % per decade of speed; a moisture sensitivity of
+// 0.15 per (10 %)^2 takes 14 % off at 10 % from the optimum, 45 % at 20 %.
 const std::vector<Registered>& table() {
     static const std::vector<Registered> t = {
         {{"shell_core",
@@ -86,6 +88,18 @@ const std::vector<Registered>& table() {
              const double ref = valueOr(v, "rate_reference_per_s", 1e-3);
              auto e = std::make_unique<RateEffect>(n, ref, c.labStrainRate_per_s);
              if (n == 0.0) return nullptr;
+             return e;
+         }},
+        {{"moisture",
+          "bond stiffness and strength depending on the specimen's moisture content, with an optimum",
+          {{"moisture_sensitivity", "", "1", 0.0, 2.0, 0.0,
+            "a in exp(-a ((moisture - optimum) / 10 %)^2) on bond stiffness and strength", "", 0.15},
+           {"moisture_optimum_pct", "", "%", 0.0, 100.0, 70.0, "moisture content of the stiffest tissue", "", 70.0}}},
+         [](const Values& v, const RunConditions& c) -> std::unique_ptr<Effect> {
+             const double a = valueOr(v, "moisture_sensitivity", 0.0);
+             const double opt = valueOr(v, "moisture_optimum_pct", 70.0);
+             auto e = std::make_unique<MoistureEffect>(a, opt, c.moisturePct);
+             if (a == 0.0) return nullptr;
              return e;
          }},
     };

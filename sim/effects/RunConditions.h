@@ -11,6 +11,8 @@ struct RunConditions {
     // The lab's strain rate (1/s; 0 = unknown): the surface strain rate of the
     // lab's loading, not the sped-up simulation's (labStrainRate).
     double labStrainRate_per_s = 0.0;
+    // The specimen's moisture content (%) as the lab recorded it; < 0 = unknown.
+    double moisturePct = -1.0;
 };
 
 // The lab's strain rate of a test: tension rate / free length; torsion the

@@ -89,6 +89,12 @@ TEST(GapMapWorkflow, AModelOfTheTruthsOwnMechanicsLeavesNoGap) {
         if (seed == 1) {
             const auto j = r.toJson();
             EXPECT_TRUE(j.contains("gap_map") && j.contains("not_testable"));
+            // Each group's run carries its specimens' moisture (an effect of
+            // moisture reads it): the truth's 60, 70 and 80 %.
+            for (const auto& t : r.inputs.targets) {
+                const double w = t.request.protocol.moisturePct;
+                EXPECT_TRUE(w == 60.0 || w == 70.0 || w == 80.0) << t.test << ": " << w;
+            }
         }
         fs::remove_all(study.folder);
     }

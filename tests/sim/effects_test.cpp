@@ -10,6 +10,8 @@
 //    E_eff / E0 = (b - a) ln r / (r^(1/2) (r^-a - r^-b)) (integral of dx / E);
 //  - grip_compliance: a spring in series behind the crosshead, 1/k' = 1/k + c;
 //  - rate: bonds scale by (lab strain rate / reference)^n;
+//  - moisture: bonds scale by exp(-a ((w - w_opt) / 10 %)^2), w the
+//    specimen's recorded moisture content;
 //  - strength_scatter: the built strengths follow the Weibull law (K-S) about
 //    the calibrated mean, drawn from the seed;
 //  - shell_core with the shell through the whole section scales every bond's
@@ -35,6 +37,7 @@
 #include "sim/effects/ShellCoreEffect.h"
 #include "sim/effects/StrengthScatterEffect.h"
 #include "sim/effects/AxialGradientEffect.h"
+#include "sim/effects/MoistureEffect.h"
 
 using namespace petiolab;
 using namespace petiolab::sim;
@@ -135,7 +138,7 @@ TEST(Effects, TheCatalogueNamesItsEffectsAndRefusesBadValues) {
     std::vector<std::string> names;
     for (const auto& e : effectCatalogue()) names.push_back(e.name);
     EXPECT_NE(std::find(names.begin(), names.end(), "shell_core"), names.end());
-    for (const char* n : {"axial_gradient", "grip_compliance", "rate", "strength_scatter"})
+    for (const char* n : {"axial_gradient", "grip_compliance", "rate", "strength_scatter", "moisture"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
     EXPECT_TRUE(isEffectParameter("shell_core_stiffness_ratio"));
     EXPECT_FALSE(isEffectParameter("bond_normal_stiffness_N_per_m3"));
@@ -166,6 +169,7 @@ TEST(Effects, AtTheirNullValuesARunIsTheBaselineBitForBit) {
     EXPECT_EQ(hashAfterSteps(withValues({{"strength_scatter_cov", 0.0}}), 300), baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"rate_exponent", 0.0}, {"rate_reference_per_s", 1e-3}}), 300), baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"grip_compliance_m_per_N", 0.0}}), 300), baseline);
+    EXPECT_EQ(hashAfterSteps(withValues({{"moisture_sensitivity", 0.0}, {"moisture_optimum_pct", 60.0}}), 300), baseline);
     // And away from it the state differs (the hash sees the bonds).
     EXPECT_NE(hashAfterSteps(withValues({{"shell_core_thickness_m", 5e-4}, {"shell_core_stiffness_ratio", 2.0}}), 300), baseline);
 }
@@ -319,4 +323,30 @@ TEST(Effects, RateScalesTheBondsByTheLabStrainRate) {
     // Free length 15 mm (seventh-of-the-length clamps on 21 mm): 1e-5 m/s is
     // 6.67e-4 /s, so the slow run's bonds hold (6.67e-4 / 1e-3)^0.1 of the calibrated.
     EXPECT_NEAR(slow / base, std::pow(1e-5 / 15e-3 / 1e-3, 0.1), 0.005);
+}
+
+// moisture: exp(-a ((w - w_opt) / 10 %)^2) on every bond, worked by hand for
+// a = 0.15 and w_opt = 70 %: 1 at 70 %, exp(-0.6) = 0.5488 at 50 %; a
+// specimen without a recorded moisture keeps the calibrated bonds. Two
+// tension runs, at 50 % and at the optimum: the force at the same small
+// stretch differs by that factor, the stiffnesses being linear there.
+TEST(Effects, MoistureScalesTheBondsAboutItsOptimum) {
+    EXPECT_DOUBLE_EQ(MoistureEffect(0.15, 70.0, 70.0).factor(), 1.0);
+    EXPECT_NEAR(MoistureEffect(0.15, 70.0, 50.0).factor(), std::exp(-0.6), 1e-15);
+    EXPECT_NEAR(MoistureEffect(0.15, 70.0, 90.0).factor(), std::exp(-0.6), 1e-15);
+    EXPECT_DOUBLE_EQ(MoistureEffect(0.15, 70.0, -1.0).factor(), 1.0);
+    EXPECT_THROW(MoistureEffect(-0.1, 70.0, 50.0), Error);
+    EXPECT_THROW(MoistureEffect(0.1, 170.0, 50.0), Error);
+    auto force = [](double moisturePct) {
+        SimulationProtocol p;
+        p.kind = TestKind::Tension;
+        p.moisturePct = moisturePct;
+        p.endDisplacement = 0.001 * bar().length_m;
+        DemRunSettings s;
+        s.preset = "coarse";
+        NullFeedback quiet;
+        const ParameterSet set = withValues({{"moisture_sensitivity", 0.15}, {"moisture_optimum_pct", 70.0}});
+        return runDemTest(set, bar(), p, s, quiet).test.curve.y.back();
+    };
+    EXPECT_NEAR(force(50.0) / force(70.0), std::exp(-0.6), 0.005);
 }

@@ -110,6 +110,7 @@ std::map<std::string, double> modelCellsAt(const GapMapInputs& in, const fitting
 std::vector<NotTestable> effectsNotTestable(const Study& study, const std::vector<ParameterSpec>& specs) {
     std::map<TestKind, std::set<double>> speeds;
     std::set<std::string> moistureGroups;
+    std::set<double> moistureContents;
     std::set<TwistDirection> torsionDirections;
     bool clamped = false;
     for (const auto& t : study.tests) {
@@ -117,6 +118,7 @@ std::vector<NotTestable> effectsNotTestable(const Study& study, const std::vecto
         clamped = clamped || t.kind != TestKind::Bending;
         if (const Specimen* s = study.findSpecimen(t.specimenId)) {
             if (!s->moistureGroup.empty()) moistureGroups.insert(s->moistureGroup);
+            if (s->moisturePct) moistureContents.insert(*s->moisturePct);
             if (t.kind == TestKind::Torsion) torsionDirections.insert(s->direction);
         }
     }
@@ -129,6 +131,8 @@ std::vector<NotTestable> effectsNotTestable(const Study& study, const std::vecto
         std::string why;
         if (name == "rate" && !twoSpeeds) why = "one test kind, every test at one speed (or none recorded)";
         else if (name == "moisture" && moistureGroups.size() < 2) why = "every specimen in one moisture group";
+        else if (name == "moisture" && moistureContents.size() < 2)
+            why = "no moisture content recorded (specimens' moisture_pct), or one for all";
         else if (name == "helical_fibres" &&
                  !(torsionDirections.count(TwistDirection::Left) && torsionDirections.count(TwistDirection::Right)))
             why = "no torsion tests in both directions";
@@ -205,6 +209,8 @@ GapMapWorkflowResult runGapMap(const Study& study, Simulator& simulator, const f
         for (const auto& p : phases) specs.push_back(toString(group.kind) + "." + phaseFeature(p, group.kind));
         for (auto& t : measuredTargets(study, analysis, specs, to)) {
             t.test = label;  // one run per group
+            // The specimens' own record, for an effect of moisture.
+            if (std::isfinite(group.key.moisturePct)) t.request.protocol.moisturePct = group.key.moisturePct;
             targets.push_back(std::move(t));
         }
         r.groups.push_back(label);
