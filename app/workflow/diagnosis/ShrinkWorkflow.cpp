@@ -1,8 +1,8 @@
 #include "app/workflow/diagnosis/ShrinkWorkflow.h"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <set>
@@ -145,6 +145,32 @@ std::string magnitudesText(const fitting::EffectRefitStep& step) {
     std::string t;
     for (Eigen::Index j = 0; j < step.magnitudes.size(); ++j) t += (j ? ", " : "") + significantDigits(step.magnitudes(j));
     return t.empty() ? significantDigits(step.magnitude) : t;
+}
+
+// The first group of each kind and twist direction among `subset`'s tests,
+// with its lab curve and the two runs' (one run per distinct test, in order).
+std::vector<HeldOutCurve> heldOutCurves(const std::vector<fitting::CalibrationTarget>& subset,
+                                        const std::vector<SimulationResult>& baseline,
+                                        const std::vector<SimulationResult>& withEffect, const std::string& fold) {
+    std::vector<const fitting::CalibrationTarget*> firsts;  // one per distinct test, in the runs' order
+    for (const auto& t : subset)
+        if (std::none_of(firsts.begin(), firsts.end(), [&t](const auto* f) { return f->test == t.test; }))
+            firsts.push_back(&t);
+    std::vector<HeldOutCurve> out;
+    std::set<std::pair<TestKind, TwistDirection>> shown;
+    for (std::size_t j = 0; j < firsts.size() && j < baseline.size() && j < withEffect.size(); ++j) {
+        const fitting::CalibrationTarget& t = *firsts[j];
+        if (!shown.insert({t.request.protocol.kind, t.request.protocol.direction}).second) continue;
+        HeldOutCurve c;
+        c.group = t.test;
+        c.fold = fold;
+        c.kind = t.request.protocol.kind;
+        if (t.measuredCurve) c.measured = *t.measuredCurve;
+        c.baseline = baseline[j].curve;
+        c.withEffect = withEffect[j].curve;
+        out.push_back(std::move(c));
+    }
+    return out;
 }
 
 nlohmann::json foldJson(const ShrinkFold& f) {
@@ -301,35 +327,15 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
             const auto inHeld = [&heldGroups](const std::string& g) { return heldGroups.count(g) > 0; };
             std::vector<SimulationResult> runs;
             at.push_back(simulateAt(points[k], inHeld, &runs));
-            // The curves of the first held-out group of each kind (and twist
-            // direction), beside the
-            // calibrated model's at the same seed (the screening's runs: from
-            // the cache where there is one).
+            // Curves beside the calibrated model's at the same seed (the
+            // screening's runs: from the cache where there is one).
             std::vector<fitting::CalibrationTarget> subset;
             for (std::size_t i = 0; i < targets.size(); ++i)
                 if (inHeld(samples[i].group.label())) subset.push_back(targets[i]);
             std::vector<SimulationResult> baseline;
             NullFeedback quiet;
             fitting::evaluateAtOneSeed(pool, calibrated, subset, o.preset, o.seed, o.stage, {{}}, quiet, &baseline);
-            std::vector<std::string> tests;  // one per distinct group, in the runs' order
-            for (const auto& t : subset)
-                if (std::find(tests.begin(), tests.end(), t.test) == tests.end()) tests.push_back(t.test);
-            std::set<std::pair<TestKind, TwistDirection>> shown;
-            for (std::size_t j = 0; j < tests.size() && j < runs.size() && j < baseline.size(); ++j) {
-                const fitting::CalibrationTarget* first = nullptr;
-                for (const auto& t : subset)
-                    if (t.test == tests[j] && !first) first = &t;
-                const TestKind kind = first->request.protocol.kind;
-                if (!shown.insert({kind, first->request.protocol.direction}).second) continue;
-                HeldOutCurve c;
-                c.group = tests[j];
-                c.fold = folds[k].name;
-                c.kind = kind;
-                if (first->measuredCurve) c.measured = *first->measuredCurve;
-                c.baseline = baseline[j].curve;
-                c.withEffect = runs[j].curve;
-                r.curves.push_back(std::move(c));
-            }
+            for (auto& c : heldOutCurves(subset, baseline, runs, folds[k].name)) r.curves.push_back(std::move(c));
         } else {
             at.push_back(simulateAt(points[k], [](const std::string&) { return true; }));
         }
