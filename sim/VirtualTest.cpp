@@ -9,6 +9,14 @@
 
 namespace petiolab::sim {
 
+double VirtualTestOptions::crossheadReading(double x, double y) const {
+    // The bit-identical baseline: rigid grips, or bending (no grips), read x itself.
+    if (kind == TestKind::Bending || (gripCompliance == 0.0 && gripSlip == 0.0)) return x;
+    double reading = x + gripCompliance * y;
+    if (gripSlip > 0.0) reading += gripSlip * (1.0 - std::exp(-gripCompliance * std::abs(y) / gripSlip));
+    return reading;
+}
+
 double VirtualTestOptions::defaultLabRate(TestKind k) {
     switch (k) {
         case TestKind::Tension: return 0.05e-3;                                // 0.05 mm/s
@@ -181,7 +189,7 @@ VirtualTestResult VirtualTest::run(Feedback& feedback, const FrameCallback& fram
     auto sample = [&]() {
         double partner = 0;
         const double y = measure(partner);
-        c.x.push_back(o_.kind == TestKind::Bending || o_.gripCompliance == 0.0 ? xNow() : xNow() + o_.gripCompliance * y);
+        c.x.push_back(o_.crossheadReading(xNow(), y));
         c.y.push_back(y);
         r.partner.push_back(partner);
         r.time_s.push_back(world_.time());

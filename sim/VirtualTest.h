@@ -58,6 +58,13 @@ struct VirtualTestOptions {
     // the crosshead's, as the lab measures it: the specimen's own plus load x
     // compliance. 0: rigid grips. Bending has no grips and ignores it.
     double gripCompliance = 0.0;
+    // Slip as the grips seat (m or rad; 0: none): the specimen's end slides in
+    // the grip by s(F) = d (1 - exp(-c |F| / d)), c the compliance above, so
+    // at small loads the grips give twice as much, and the slip levels off at
+    // d once they have seated: a toe, then the line shifted by d.
+    double gripSlip = 0.0;
+    // The crosshead's reading of a specimen displacement x under load y.
+    double crossheadReading(double x, double y) const;
 
     // The gripped length on a specimen of this length: the lab grips 10 mm of a
     // 70 mm petiole, a short model keeps the same proportion.

@@ -119,7 +119,7 @@ std::string diagnosisShrinkSentence(const nlohmann::json& d) {
     const std::string effect = s.value("effect", std::string());
     return "With " + effect + (s.value("is_verdict", false) ? " (the verdict)" : " (a candidate that is not the verdict)") +
            " refitted on the other tests, the gap on the " + std::to_string(h.value("cells", 0)) +
-           " held-out cells (Huber loss over their standard errors) goes from " + formatNumber(number(h, "loss_before"), 3) +
+           " held-out cells (squared gaps over their standard errors, capped at 10) goes from " + formatNumber(number(h, "loss_before"), 3) +
            " to " + formatNumber(number(h, "loss_after"), 3) + ": a shrink of " +
            formatNumber(100.0 * number(h, "shrink"), 3) + " %" +
            (interval.is_array() && interval.size() == 2 && interval[0].is_number() && interval[1].is_number()

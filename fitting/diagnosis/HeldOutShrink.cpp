@@ -11,7 +11,7 @@ namespace {
 
 double totalLoss(const Eigen::VectorXd& z, double cap) {
     double s = 0.0;
-    for (Eigen::Index i = 0; i < z.size(); ++i) s += huberLoss(z(i), cap);
+    for (Eigen::Index i = 0; i < z.size(); ++i) s += cappedLoss(z(i), cap);
     return s;
 }
 
@@ -27,10 +27,9 @@ double quantile(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
-double huberLoss(double z, double cap) {
-    const double a = std::abs(z);
-    if (!(cap > 0) || a <= cap) return z * z;
-    return 2.0 * cap * a - cap * cap;
+double cappedLoss(double z, double cap) {
+    if (!(cap > 0)) return z * z;
+    return std::min(z * z, cap * cap);
 }
 
 ShrinkMeasure measureShrink(const Eigen::VectorXd& before, const Eigen::VectorXd& after, const Eigen::MatrixXd& labShift,
@@ -41,8 +40,8 @@ ShrinkMeasure measureShrink(const Eigen::VectorXd& before, const Eigen::VectorXd
     if (!(o.level > 0 && o.level < 1)) throw Error("shrink: the interval's level must lie in (0, 1)");
     ShrinkMeasure m;
     m.cells = static_cast<int>(before.size());
-    m.lossBefore = totalLoss(before, o.huberCap);
-    m.lossAfter = totalLoss(after, o.huberCap);
+    m.lossBefore = totalLoss(before, o.lossCap);
+    m.lossAfter = totalLoss(after, o.lossCap);
     m.chiSquareBefore = before.squaredNorm();
     m.chiSquareAfter = after.squaredNorm();
     m.shrink = shrinkOf(m.lossBefore, m.lossAfter);
@@ -52,9 +51,9 @@ ShrinkMeasure measureShrink(const Eigen::VectorXd& before, const Eigen::VectorXd
     for (Eigen::Index b = 0; b < labShift.rows(); ++b) {
         // A lab value up by d standard errors takes d off the gap model - lab.
         const Eigen::VectorXd shift = labShift.row(b).transpose();
-        const double after_b = totalLoss(after - shift, o.huberCap);
+        const double after_b = totalLoss(after - shift, o.lossCap);
         m.replicateLossAfter.push_back(after_b);
-        replicate.push_back(shrinkOf(totalLoss(before - shift, o.huberCap), after_b));
+        replicate.push_back(shrinkOf(totalLoss(before - shift, o.lossCap), after_b));
     }
     std::sort(replicate.begin(), replicate.end());
     m.replicates = static_cast<int>(replicate.size());

@@ -4,9 +4,13 @@
 // on the cells it was fitted on.
 //  - Each held-out cell has its standardised gap before (the calibrated model)
 //    and after (the refitted model with the effect), both simulated.
-//  - Overall, the gap is the sum of Huber losses of the cells, z^2 within the
-//    cap and 2 cap |z| - cap^2 beyond: a cell the model misses by a curve
-//    shape no effect fixes counts, but cannot make every shrink look like 0.
+//  - Overall, the gap is the sum of capped squares of the cells, min(z^2,
+//    cap^2): a cell the model misses by a curve shape no parameter reaches
+//    (the packing's start-up toe, thousands of standard errors off) counts
+//    cap^2 before and after alike, so it can neither make every shrink look
+//    like 0 nor let the noise of its own simulation decide one. (A Huber
+//    loss, linear beyond the cap, left such a cell the largest term: a 1 %
+//    change in it outweighed every cell within the scatter.)
 //    The shrink is 1 - after / before: 1 when the gap closes, 0 when nothing
 //    changes, negative when the effect makes it worse. The plain chi-squares
 //    are reported beside it.
@@ -22,7 +26,7 @@
 namespace petiolab::fitting {
 
 struct ShrinkOptions {
-    double huberCap = 10.0;
+    double lossCap = 10.0;  // in standard errors
     double level = 0.95;  // of the bootstrap interval
 };
 
@@ -57,8 +61,8 @@ struct ControlComparison {
 
 ControlComparison compareWithControl(const ShrinkMeasure& effect, const ShrinkMeasure& control, double level = 0.95);
 
-// The Huber loss of one standardised gap (see above).
-double huberLoss(double z, double cap);
+// The capped square of one standardised gap, min(z^2, cap^2) (see above).
+double cappedLoss(double z, double cap);
 
 // before, after: standardised gaps of the held-out cells; labShift:
 // replicates x cells (may have no rows: no interval). Throws Error when the

@@ -31,7 +31,9 @@ struct Registered {
 // effectCatalogue) and a typical value where the effect is clearly present,
 // the magnitude the diagnosis screens it at. For a petiole of r ~ 3 mm
 // (tension about 2 N/mm, torsion about 3e-3 N m/rad) the grip compliances
-// below take 15 to 20 % off the clamped slopes; a coefficient of variation
+// below take 15 to 20 % off the clamped slopes, and their slips (0.1 mm,
+// 0.05 rad) are a few per cent of the way to a tension or torsion peak (about
+// 3 mm, 2 rad there), the toe of a seating grip; a coefficient of variation
 // of 0.23 (Weibull modulus 5) is a wide scatter of bond strengths; n = 0.05
 // changes a response by 12 % per decade of speed; a moisture sensitivity of
 // 0.15 per (10 %)^2 takes 14 % off at 10 % from the optimum, 45 % at 20 %.
@@ -62,12 +64,16 @@ const std::vector<Registered>& table() {
         {{"grip_compliance",
           "compliance of the clamps: a lower apparent stiffness in the clamped tests, none in three-point bending",
           {{"grip_compliance_m_per_N", "", "m/N", 0.0, 1e-3, 0.0, "tension: crosshead travel per newton in the grips", "", 1e-4},
-           {"grip_compliance_rad_per_N_m", "", "rad/(N m)", 0.0, 1e3, 0.0, "torsion: grip twist per newton metre", "", 50.0}}},
+           {"grip_compliance_rad_per_N_m", "", "rad/(N m)", 0.0, 1e3, 0.0, "torsion: grip twist per newton metre", "", 50.0},
+           {"grip_slip_m", "", "m", 0.0, 2e-3, 0.0, "tension: slip of the seating grips, taken up as they load", "", 1e-4},
+           {"grip_slip_rad", "", "rad", 0.0, 0.5, 0.0, "torsion: slip of the seating grips, taken up as they load", "", 0.05}}},
          [](const Values& v, const RunConditions&) -> std::unique_ptr<Effect> {
              const double t = valueOr(v, "grip_compliance_m_per_N", 0.0);
              const double r = valueOr(v, "grip_compliance_rad_per_N_m", 0.0);
-             auto e = std::make_unique<GripComplianceEffect>(t, r);
-             if (t == 0.0 && r == 0.0) return nullptr;
+             const double ts = valueOr(v, "grip_slip_m", 0.0);
+             const double rs = valueOr(v, "grip_slip_rad", 0.0);
+             auto e = std::make_unique<GripComplianceEffect>(t, r, ts, rs);
+             if (t == 0.0 && r == 0.0 && ts == 0.0 && rs == 0.0) return nullptr;
              return e;
          }},
         {{"strength_scatter",

@@ -108,11 +108,19 @@ TEST(EffectRefit, TwoEffectsAreRefittedTogetherWithinTheirReaches) {
     EXPECT_NEAR(alone.baseLogStep(0), 0.2, 1e-12);
 }
 
-// Huber loss: z^2 within the cap, 2 cap |z| - cap^2 beyond (Huber 1964).
-TEST(HeldOutShrink, HuberLossByHand) {
-    EXPECT_DOUBLE_EQ(huberLoss(3.0, 10.0), 9.0);
-    EXPECT_DOUBLE_EQ(huberLoss(20.0, 10.0), 300.0);
-    EXPECT_DOUBLE_EQ(huberLoss(-20.0, 10.0), 300.0);
+// The capped square: z^2 within the cap, cap^2 beyond.
+TEST(HeldOutShrink, CappedLossByHand) {
+    EXPECT_DOUBLE_EQ(cappedLoss(3.0, 10.0), 9.0);
+    EXPECT_DOUBLE_EQ(cappedLoss(20.0, 10.0), 100.0);
+    EXPECT_DOUBLE_EQ(cappedLoss(-1061.0, 10.0), 100.0);
+}
+
+// A cell far beyond the cap before and after (the model's own curve shape,
+// moved 1 % by the refit) leaves the shrink to the other cells: before
+// (2, -2, 1061), after (1, 0, 1050): 1 - (1 + 100)/(8 + 100).
+TEST(HeldOutShrink, ACellBeyondTheCapCannotDecideAShrink) {
+    const Eigen::VectorXd before{{2.0, -2.0, 1061.0}}, after{{1.0, 0.0, 1050.0}};
+    EXPECT_NEAR(measureShrink(before, after, Eigen::MatrixXd(0, 3)).shrink, 1.0 - 101.0 / 108.0, 1e-12);
 }
 
 // Before (2, -2): loss 8; after (1, 0): loss 1; shrink 1 - 1/8 = 0.875.

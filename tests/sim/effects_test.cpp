@@ -8,7 +8,8 @@
 //  - axial_gradient in tension: bonds in series along the bar, E(x) = E0
 //    r^(x/L - 1/2) over the free length between the clamps [a L, b L] gives
 //    E_eff / E0 = (b - a) ln r / (r^(1/2) (r^-a - r^-b)) (integral of dx / E);
-//  - grip_compliance: a spring in series behind the crosshead, 1/k' = 1/k + c;
+//  - grip_compliance: a spring in series behind the crosshead, 1/k' = 1/k + c,
+//    and the seating slip d (1 - exp(-c F / d)) on top of it;
 //  - rate: bonds scale by (lab strain rate / reference)^n;
 //  - moisture: bonds scale by exp(-a ((w - w_opt) / 10 %)^2), w the
 //    specimen's recorded moisture content;
@@ -37,6 +38,7 @@
 #include "sim/effects/ShellCoreEffect.h"
 #include "sim/effects/StrengthScatterEffect.h"
 #include "sim/effects/AxialGradientEffect.h"
+#include "sim/effects/GripComplianceEffect.h"
 #include "sim/effects/MoistureEffect.h"
 
 using namespace petiolab;
@@ -169,6 +171,8 @@ TEST(Effects, AtTheirNullValuesARunIsTheBaselineBitForBit) {
     EXPECT_EQ(hashAfterSteps(withValues({{"strength_scatter_cov", 0.0}}), 300), baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"rate_exponent", 0.0}, {"rate_reference_per_s", 1e-3}}), 300), baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"grip_compliance_m_per_N", 0.0}}), 300), baseline);
+    EXPECT_EQ(hashAfterSteps(withValues({{"grip_compliance_m_per_N", 0.0}, {"grip_slip_m", 0.0}, {"grip_slip_rad", 0.0}}), 300),
+              baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"moisture_sensitivity", 0.0}, {"moisture_optimum_pct", 60.0}}), 300), baseline);
     // And away from it the state differs (the hash sees the bonds).
     EXPECT_NE(hashAfterSteps(withValues({{"shell_core_thickness_m", 5e-4}, {"shell_core_stiffness_ratio", 2.0}}), 300), baseline);
@@ -296,6 +300,21 @@ TEST(Effects, GripComplianceIsASpringInSeriesWithTheClampedSpecimen) {
     const Curve bb = run(TestKind::Bending, {}), bs = run(TestKind::Bending, {{"grip_compliance_m_per_N", c}});
     EXPECT_TRUE(bb.x == bs.x);
     EXPECT_TRUE(bb.y == bs.y);
+    // Slip d = 5 um: the same specimen path; the crosshead reads x + c F +
+    // d (1 - exp(-c F / d)) at every sample (by hand from the rigid run).
+    const double d = 5e-6;
+    const Curve slip = run(TestKind::Tension, {{"grip_compliance_m_per_N", c}, {"grip_slip_m", d}});
+    ASSERT_EQ(slip.x.size(), base.x.size());
+    EXPECT_TRUE(slip.y == base.y);
+    for (std::size_t i = 0; i < base.x.size(); i += 7)
+        EXPECT_NEAR(slip.x[i], base.x[i] + c * base.y[i] + d * (1.0 - std::exp(-c * std::abs(base.y[i]) / d)), 1e-15) << i;
+    // Its toe: at small loads the grips give twice their compliance.
+    VirtualTestOptions seating;
+    seating.kind = TestKind::Tension;
+    seating.gripCompliance = c;
+    seating.gripSlip = d;
+    EXPECT_NEAR(seating.crossheadReading(0.0, 1e-4), 2.0 * c * 1e-4, 1e-3 * c * 1e-4);
+    EXPECT_THROW(GripComplianceEffect(0.0, 0.0, 1e-5, 0.0), Error);  // a slip without its spring
 }
 
 // rate: the lab strain rates worked by hand, and two tension runs at lab

@@ -393,7 +393,7 @@ ShrinkResult measureHeldOutShrink(const GapMapWorkflowResult& gapMap, const Scre
         }
     }
     fitting::ShrinkOptions so;
-    so.huberCap = o.huberCap;
+    so.lossCap = o.huberCap;
     auto vec = [](const std::vector<double>& v) {
         return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
     };
@@ -495,7 +495,8 @@ nlohmann::json ShrinkResult::summaryJson() const {
                         {"method", "held out by fold (moisture group, else part, else halves of each group's tests); per "
                                    "fold Gauss-Newton steps of the base parameters and the effect's magnitude on the other "
                                    "folds' cells (the first linearised from the screening, each further one from the cells "
-                                   "simulated at the last), then simulated on the held-out tests; Huber losses; percentile "
+                                   "simulated at the last), then simulated on the held-out tests; squared standardised gaps "
+                                   "capped at 10 standard errors; percentile "
                                    "bootstrap over the lab's specimens"}};
     if (!note.empty()) j["note"] = note;
     if (!measured()) return j;
@@ -526,7 +527,7 @@ std::string ShrinkResult::summary() const {
                                               : " (a candidate that is not the verdict)";
     o << "shrink with " << effect << role
       << ", on " << measure.cells << " held-out cell(s):\n"
-      << "  gap (Huber loss) " << significantDigits(measure.lossBefore) << " -> " << significantDigits(measure.lossAfter)
+      << "  gap (capped squares) " << significantDigits(measure.lossBefore) << " -> " << significantDigits(measure.lossAfter)
       << ", shrink " << significantDigits(100.0 * measure.shrink) << " % (" << significantDigits(100.0 * measure.low)
       << " to " << significantDigits(100.0 * measure.high) << " %, bootstrap over the held-out specimens, " << measure.replicates
       << " replicates)\n";

@@ -14,7 +14,7 @@
 //    seed for the groups the held-out tests lie in, so the gap after is a
 //    run's, not the linear model's;
 //  - each cell of the held-out tests has its gap before (the calibration at
-//    that seed) and after; overall, Huber losses (fitting::measureShrink),
+//    that seed) and after; overall, capped squares (fitting::measureShrink),
 //    with a percentile bootstrap over the held-out specimens (the refit held
 //    fixed; a group's tests drawn once for all its features);
 //  - the refit on every test gives the refitted model reported beside it,
@@ -58,7 +58,7 @@ struct ShrinkRunOptions {
     int stage = 0;               // the screening's seed stage: the same packing as at0
     double falseDiscoveryRate = 0.05;
     int bootstrapReplicates = 400;
-    double huberCap = 10.0;
+    double huberCap = 10.0;  // the refit's Huber weights and the shrink's loss cap
     // Gauss-Newton steps of each refit: the first from the screening's cells
     // at the calibration, each further one (a chord step, the same
     // sensitivities) from the cells simulated at the last step, on the refit's
