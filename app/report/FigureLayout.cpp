@@ -24,4 +24,14 @@ QCPAxisRect* resetFigureLayout(QCustomPlot& plot, const std::string& title) {
     return rect;
 }
 
+void finishCurvePlot(QCustomPlot& plot, const std::string& xLabel, const std::string& yLabel) {
+    plot.xAxis->setLabel(QString::fromStdString(xLabel));
+    plot.yAxis->setLabel(QString::fromStdString(yLabel));
+    plot.rescaleAxes();
+    plot.yAxis->setRangeLower(0);
+    plot.xAxis->setRangeLower(0);
+    plot.legend->setVisible(true);
+    plot.replot();
+}
+
 }  // namespace petiolab::app

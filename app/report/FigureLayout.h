@@ -12,4 +12,8 @@ namespace petiolab::app {
 
 QCPAxisRect* resetFigureLayout(QCustomPlot& plot, const std::string& title);
 
+// Ends a figure of curves from the origin: axis labels, axes fitted to the
+// data from 0, the legend shown, replotted.
+void finishCurvePlot(QCustomPlot& plot, const std::string& xLabel, const std::string& yLabel);
+
 }  // namespace petiolab::app

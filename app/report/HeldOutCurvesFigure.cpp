@@ -59,13 +59,7 @@ HeldOutCurveItems drawHeldOutCurves(QCustomPlot& plot, const nlohmann::json& e) 
                               "calibrated model");
     items.withEffect = addCurve(plot, e.value("with_effect", nlohmann::json()), u, QPen(QColor(220, 80, 0), 1.6),
                                 QString::fromStdString("refitted with " + e.value("effect", std::string("the effect"))));
-    plot.xAxis->setLabel(QString::fromStdString(u.xLabel));
-    plot.yAxis->setLabel(QString::fromStdString(u.yLabel));
-    plot.rescaleAxes();
-    plot.yAxis->setRangeLower(0);
-    plot.xAxis->setRangeLower(0);
-    plot.legend->setVisible(true);
-    plot.replot();
+    finishCurvePlot(plot, u.xLabel, u.yLabel);
     return items;
 }
 

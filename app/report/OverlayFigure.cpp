@@ -37,13 +37,7 @@ OverlayItems drawOverlayFigure(QCustomPlot& plot, const CalibrationOverlay& o) {
         items.measured = addCurve(plot, o.measured, u, QPen(QColor(0, 90, 180), 1.6), "measured");
     if (!o.simulated.empty())
         items.simulated = addCurve(plot, o.simulated, u, QPen(QColor(220, 80, 0), 1.6, Qt::DashLine), "simulated (DEM)");
-    plot.xAxis->setLabel(QString::fromStdString(u.xLabel));
-    plot.yAxis->setLabel(QString::fromStdString(u.yLabel));
-    plot.rescaleAxes();
-    plot.yAxis->setRangeLower(0);
-    plot.xAxis->setRangeLower(0);
-    plot.legend->setVisible(true);
-    plot.replot();
+    finishCurvePlot(plot, u.xLabel, u.yLabel);
     return items;
 }
 

@@ -101,9 +101,14 @@ std::uint64_t hashAfterSteps(const ParameterSet& set, int steps) {
 }
 
 // The force at the end of a small elastic stretch (0.1 % of the length).
-double tensionForce(const ParameterSet& set) {
+// The force at a small elastic stretch of the bar (0.1 %), at the lab's
+// speed labRate_m_per_s (0: the default) and the specimen's moisture (< 0:
+// not recorded).
+double tensionForce(const ParameterSet& set, double labRate_m_per_s = 0.0, double moisturePct = -1.0) {
     SimulationProtocol p;
     p.kind = TestKind::Tension;
+    if (labRate_m_per_s > 0.0) p.rateSi = labRate_m_per_s;
+    p.moisturePct = moisturePct;
     p.endDisplacement = 0.001 * bar().length_m;
     DemRunSettings s;
     s.preset = "coarse";
@@ -327,15 +332,8 @@ TEST(Effects, RateScalesTheBondsByTheLabStrainRate) {
     EXPECT_NEAR(labStrainRate(TestKind::Bending, 5e-3, 3e-3, 50e-3), 12.0 * 3e-3 * 5e-3 / 2.5e-3, 1e-12);
     EXPECT_EQ(labStrainRate(TestKind::Tension, 0.0, 2e-3, 50e-3), 0.0);  // unknown
     auto force = [](double labRate_m_per_s, double n) {
-        SimulationProtocol p;
-        p.kind = TestKind::Tension;
-        p.rateSi = labRate_m_per_s;
-        p.endDisplacement = 0.001 * bar().length_m;
-        DemRunSettings s;
-        s.preset = "coarse";
-        NullFeedback quiet;
         const ParameterSet set = n > 0 ? withValues({{"rate_exponent", n}, {"rate_reference_per_s", 1e-3}}) : withValues({});
-        return runDemTest(set, bar(), p, s, quiet).test.curve.y.back();
+        return tensionForce(set, labRate_m_per_s);
     };
     const double slow = force(1e-5, 0.1), fast = force(1e-4, 0.1), base = force(1e-5, 0.0);
     EXPECT_NEAR(fast / slow, std::pow(10.0, 0.1), 0.005);
@@ -357,15 +355,7 @@ TEST(Effects, MoistureScalesTheBondsAboutItsOptimum) {
     EXPECT_THROW(MoistureEffect(-0.1, 70.0, 50.0), Error);
     EXPECT_THROW(MoistureEffect(0.1, 170.0, 50.0), Error);
     auto force = [](double moisturePct) {
-        SimulationProtocol p;
-        p.kind = TestKind::Tension;
-        p.moisturePct = moisturePct;
-        p.endDisplacement = 0.001 * bar().length_m;
-        DemRunSettings s;
-        s.preset = "coarse";
-        NullFeedback quiet;
-        const ParameterSet set = withValues({{"moisture_sensitivity", 0.15}, {"moisture_optimum_pct", 70.0}});
-        return runDemTest(set, bar(), p, s, quiet).test.curve.y.back();
+        return tensionForce(withValues({{"moisture_sensitivity", 0.15}, {"moisture_optimum_pct", 70.0}}), 0.0, moisturePct);
     };
     EXPECT_NEAR(force(50.0) / force(70.0), std::exp(-0.6), 0.005);
 }
