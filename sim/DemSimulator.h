@@ -27,8 +27,10 @@ public:
     // 1.3: particles sized by the section, loading by natural periods, reruns of
     // runs that are not quasi-static. 1.4: a brittle run whose imbalance after
     // the first break does not fall with the loading rate, and whose peak does
-    // not move, is accepted at its first rerun (QuasiStaticLimits).
-    std::string version() const override { return "petiolab-dem 1.4 (hertz-mindlin + bonding-v2)"; }
+    // not move, is accepted at its first rerun (QuasiStaticLimits). 1.5: the
+    // bending rollers start touching the specimen where they stand (no gap, no
+    // toe from the packing's rough surface).
+    std::string version() const override { return "petiolab-dem 1.5 (hertz-mindlin + bonding-v2)"; }
     // Only a random packing draws from the seed; a lattice is the same for every seed.
     bool dependsOnSeed(const SimulationRequest& request) const override;
     // The bonded-particle model's parameters by role (core/Simulator.h), ranges

@@ -118,9 +118,27 @@ void VirtualTest::setUpBending() {
             return Wall::fromMesh(name, centre, meshCylinder(radius, half, axis, o_.meshSegments), fixtureMaterial);
         return Wall::cylinder(name, centre, axis, radius, half, fixtureMaterial);
     };
-    support1_ = world_.addWall(fixture("support 1", {0.5 * (L - o_.span_m), 0, zMin - o_.supportRadius_m}, o_.supportRadius_m));
-    support2_ = world_.addWall(fixture("support 2", {0.5 * (L + o_.span_m), 0, zMin - o_.supportRadius_m}, o_.supportRadius_m));
-    Wall ind = fixture("indenter", {0.5 * L, 0, zMax + o_.indenterRadius_m}, o_.indenterRadius_m);
+    // Each roller starts touching the specimen where it stands, not its
+    // highest or lowest sphere anywhere: a packed surface is rough by a
+    // sphere's radius, and a gap under the indenter or over a support would
+    // read as travel without load, a toe the lab (zeroed at contact) never
+    // records. The height of a roller of radius R at x = xc (axis y) that
+    // first touches the spheres from above (side +1) or below (-1).
+    auto touching = [&](double xc, double R, int side) {
+        double best = side > 0 ? -1e300 : 1e300;
+        for (int i = 0; i < p.size(); ++i) {
+            const double reach = R + p.radius[i], dx = p.x[i].x() - xc;
+            if (std::abs(dx) >= reach) continue;
+            const double z = p.x[i].z() + side * std::sqrt(reach * reach - dx * dx);
+            best = side > 0 ? std::max(best, z) : std::min(best, z);
+        }
+        if (std::abs(best) > 1e299) best = side > 0 ? zMax + R : zMin - R;  // nothing within reach (cannot happen on a bar)
+        return best;
+    };
+    const double x1 = 0.5 * (L - o_.span_m), x2 = 0.5 * (L + o_.span_m);
+    support1_ = world_.addWall(fixture("support 1", {x1, 0, touching(x1, o_.supportRadius_m, -1)}, o_.supportRadius_m));
+    support2_ = world_.addWall(fixture("support 2", {x2, 0, touching(x2, o_.supportRadius_m, -1)}, o_.supportRadius_m));
+    Wall ind = fixture("indenter", {0.5 * L, 0, touching(0.5 * L, o_.indenterRadius_m, +1)}, o_.indenterRadius_m);
     ind.velocity = {0, 0, -simSpeed_};
     indenter_ = world_.addWall(ind);
 }
