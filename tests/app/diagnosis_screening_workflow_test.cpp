@@ -42,8 +42,9 @@ Study truthStudy(Truth truth, std::uint64_t seed) {
 }
 
 // Diagnosed with `model` (the stand-in when none is given).
-DiagnosisResult diagnose(const Study& study, Simulator* model = nullptr) {
+DiagnosisResult diagnose(const Study& study, Simulator* model = nullptr, double modelFormLimit = 100.0) {
     DiagnosisOptions o;
+    o.modelFormLimit = modelFormLimit;
     o.gapMap.parameters = nominal();
     o.gapMap.phases = {"slope", "peak"};
     o.gapMap.replicates = 1;
@@ -223,5 +224,28 @@ TEST(DiagnosisWorkflow, AVerdictIsAlsoRefittedWithTheEffectItCannotBeToldFrom) {
     const auto& p = r.pairShrink.refittedModel.parameters;
     EXPECT_NEAR(p.at("grip_compliance_m_per_N") + p.at("grip_twin_m_per_N"), 1.5e-4, 0.35e-4);
     EXPECT_FALSE(r.toJson().at("shrink_pair").is_null());
+    fs::remove_all(study.folder);
+}
+
+// Cells the model misses by more than the model-form limit are the model's
+// own curve shape: listed, and left out of the screening. With the limit at
+// 5 standard errors, the grips' tension slopes (about 10 off) are such
+// cells; the screened and the left-out cells make up every testable cell,
+// and with the grips' evidence gone the verdict is not the grips.
+TEST(DiagnosisWorkflow, CellsBeyondTheModelFormLimitAreLeftOutOfTheScreening) {
+    const Study study = truthStudy(Truth::Grips, 2);
+    const DiagnosisResult r = diagnose(study, nullptr, 5.0);
+    int testable = 0, beyond = 0;
+    for (const auto& c : r.gapMap.map.cells) {
+        if (!std::isfinite(c.p) || !(c.standardError > 0)) continue;
+        ++testable;
+        beyond += std::abs(c.gap / c.standardError) > 5.0;
+    }
+    ASSERT_GT(beyond, 0);
+    EXPECT_EQ(static_cast<int>(r.modelFormCells.size()), beyond);
+    EXPECT_EQ(r.screenedCells + beyond, testable);
+    EXPECT_EQ(r.toJson().at("model_form_cells").size(), static_cast<std::size_t>(beyond));
+    EXPECT_NE(r.summary.find("model-form limit"), std::string::npos);
+    EXPECT_NE(r.verdict, "grip_compliance");
     fs::remove_all(study.folder);
 }

@@ -25,6 +25,11 @@ std::string summaryOf(const DiagnosisResult& r) {
     std::ostringstream o;
     o << r.gapMap.summary;
     const auto& s = r.screening;
+    if (!r.modelFormCells.empty()) {
+        o << r.modelFormCells.size() << " cell(s) missed by more than the model-form limit, left out of the screening, "
+          << "the refits and the shrink (the model's own curve shape):\n";
+        for (const auto& c : r.modelFormCells) o << "  " << c << "\n";
+    }
     o << "effects screened on " << r.screenedCells << " testable cell(s) after refitting " << s.baseParameters
       << " base direction(s) (local sensitivities; the shrink below refits):\n";
     for (const auto& e : s.ranking) {
@@ -129,6 +134,11 @@ DiagnosisResult runDiagnosis(const Study& study, Simulator& simulator, const fit
     std::vector<const fitting::GapCell*> cells;
     for (const auto& c : r.gapMap.map.cells) {
         if (!std::isfinite(c.p) || !(c.standardError > 0)) continue;
+        if (std::abs(c.gap / c.standardError) > options.modelFormLimit) {
+            r.modelFormCells.push_back(c.group.label() + " " + c.feature + (c.contrast.empty() ? "" : " [" + c.contrast + "]") +
+                                       ": " + significantDigits(c.gap / c.standardError) + " standard errors");
+            continue;
+        }
         bool everywhere = true;
         for (const auto& m : at) {
             const auto it = m.find(cellKey(c));
@@ -306,6 +316,7 @@ nlohmann::json DiagnosisResult::toJson() const {
                                                   : nlohmann::json(nullptr)},
             {"base_parameters", baseParameters},
             {"screened_cells", screenedCells},
+            {"model_form_cells", modelFormCells},
             {"groups", gapMap.groups},
             {"runs",
              {{"gap_map", {{"requested", gapMap.runs.requested}, {"simulated", gapMap.runs.simulated}, {"cached", gapMap.runs.cached}}},

@@ -44,6 +44,14 @@ struct DiagnosisOptions {
     int bootstrapReplicates = 400;  // of the shrink's interval
     int refitCandidates = 2;        // how many of the screening's candidates are refitted for real
     int refitSteps = 2;             // Gauss-Newton steps of each refit (ShrinkRunOptions::refitSteps)
+    // A cell the calibrated model misses by more than this many standard
+    // errors is the model's own curve shape (the packing's start-up toe,
+    // thousands off against a brittle lab curve), not an effect's: the
+    // catalogue's effects move a feature by tens of standard errors at most.
+    // Such cells stay in the gap map but are left out of the screening, the
+    // refits and the shrink (model_form_cells), where their simulation noise
+    // would outweigh every cell within reach.
+    double modelFormLimit = 100.0;
 };
 
 struct DiagnosisResult {
@@ -55,6 +63,7 @@ struct DiagnosisResult {
     // null), SI), for the effects with m > 0: the screening's estimate.
     std::map<std::string, std::map<std::string, double>> fittedParams;
     int screenedCells = 0;
+    std::vector<std::string> modelFormCells;  // "group feature [contrast]: z", left out of the screening
     // The top candidates refitted, largest held-out shrink first, and the
     // verdict they give (rankRefitsAndChooseVerdict, ShrinkWorkflow.h).
     std::vector<ShrinkResult> refits;
