@@ -146,6 +146,10 @@ TEST(GapBenchmark, NamesTheEffectsOfABlindReducedBenchmarkAndResumes) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("gap_benchmark.json"), std::string::npos) << e.what();
     }
+    // So is the same benchmark diagnosed another way (its cases would mix).
+    GapBenchmarkOptions finer = o;
+    finer.diagnosis.gapMap.preset = "default";
+    EXPECT_THROW((void)runGapBenchmark(finer, model, {}, calibrateWithStandIn, fb), Error);
     if (!HasFailure()) fs::remove_all(folder);  // else kept: every case's diagnosis.txt says why
 }
 

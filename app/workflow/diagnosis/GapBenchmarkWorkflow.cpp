@@ -33,11 +33,17 @@ std::vector<std::string> truthsOf(const GapBenchmarkOptions& o) {
     return effects;
 }
 
-// What must match for a folder's cases to be resumed: the truths and every
-// parameter of the studies' design.
+// What must match for a folder's cases to be resumed: the truths, every
+// parameter of the studies' design and how they are diagnosed.
 json designJson(const GapBenchmarkOptions& o) {
     const ContinuumTruthParameters& p = o.design;
+    const DiagnosisOptions& d = o.diagnosis;
     return {{"seed", o.seed},
+            {"diagnosis",
+             {{"preset", d.gapMap.preset}, {"replicates", d.gapMap.replicates}, {"phases", d.gapMap.phases},
+              {"false_discovery_rate", d.gapMap.falseDiscoveryRate}, {"effects", d.effects},
+              {"refit_candidates", d.refitCandidates}, {"refit_steps", d.refitSteps},
+              {"bootstrap_replicates", d.bootstrapReplicates}, {"model_form_limit", d.modelFormLimit}}},
             {"effects", truthsOf(o)},
             {"generator", "continuum truth with one effect (app/workflow/sample/ContinuumTruthEffect.h)"},
             {"design",
