@@ -9,6 +9,7 @@
 #include "app/workflow/diagnosis/GapBenchmarkWorkflow.h"
 #include "core/AtomicFile.h"
 #include "core/JsonText.h"
+#include "sim/DemModel.h"
 #include "sim/DemSimulator.h"
 #include "sim/ModelParameters.h"
 
@@ -31,6 +32,7 @@ struct GapBenchmarkCliOptions {
 };
 
 void run(const GapBenchmarkCliOptions& o, CliContext& ctx) {
+    (void)sim::resolutionPreset(o.preset);  // a bad name fails here, not after the first study is made
     GapBenchmarkOptions b;
     b.folder = o.out.empty() ? std::filesystem::path("gap-benchmark-seed" + std::to_string(o.seed)) : o.out;
     b.cases = o.cases;

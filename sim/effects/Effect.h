@@ -27,6 +27,15 @@ struct BondSite {
     Vec3 axis{1, 0, 0};      // unit, from the bond's first sphere to its second
 };
 
+// Every stiffness and strength of a bond times `factor`: the effects that
+// scale the tissue as a whole (rate, moisture).
+inline void scaleBond(BondProperties& p, double factor) {
+    p.normalStiffness_N_per_m3 *= factor;
+    p.shearStiffness_N_per_m3 *= factor;
+    p.normalStrength_Pa *= factor;
+    p.shearStrength_Pa *= factor;
+}
+
 class Effect {
 public:
     virtual ~Effect() = default;

@@ -16,11 +16,6 @@ MoistureEffect::MoistureEffect(double sensitivity, double optimumPct, double moi
     }
 }
 
-void MoistureEffect::adjustBond(const BondSite&, BondProperties& p) const {
-    p.normalStiffness_N_per_m3 *= factor_;
-    p.shearStiffness_N_per_m3 *= factor_;
-    p.normalStrength_Pa *= factor_;
-    p.shearStrength_Pa *= factor_;
-}
+void MoistureEffect::adjustBond(const BondSite&, BondProperties& p) const { scaleBond(p, factor_); }
 
 }  // namespace petiolab::sim

@@ -13,11 +13,6 @@ RateEffect::RateEffect(double exponent, double reference_per_s, double labStrain
     if (labStrainRate_per_s > 0.0) factor_ = std::pow(labStrainRate_per_s / reference_per_s, exponent);
 }
 
-void RateEffect::adjustBond(const BondSite&, BondProperties& p) const {
-    p.normalStiffness_N_per_m3 *= factor_;
-    p.shearStiffness_N_per_m3 *= factor_;
-    p.normalStrength_Pa *= factor_;
-    p.shearStrength_Pa *= factor_;
-}
+void RateEffect::adjustBond(const BondSite&, BondProperties& p) const { scaleBond(p, factor_); }
 
 }  // namespace petiolab::sim

@@ -141,7 +141,9 @@ std::string summaryOf(const GapBenchmarkResult& r, const GapBenchmarkOptions& o)
       << ", truth: beam and shaft theory with one effect or none (continuum truth)\n";
     for (const auto& c : r.cases) {
         s << "  " << caseName(c.plan.index) << "  truth " << c.plan.truth.name;
-        if (c.plan.truth.name != "none") s << " (" << significantDigits(c.plan.truth.magnitude) << ")";
+        if (c.plan.truth.name != "none")
+            s << " (" << significantDigits(c.plan.truth.magnitude) << ": "
+              << continuumTruthEffectRange(c.plan.truth.name).meaning << ")";
         s << "  verdict " << c.outcome.verdict;
         if (c.outcome.shrinkMeasured)
             s << "  held-out shrink of the truth's effect " << percent(c.outcome.heldOutShrink) << " ("

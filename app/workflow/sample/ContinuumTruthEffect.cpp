@@ -56,7 +56,9 @@ ContinuumTruthEffectRange continuumTruthEffectRange(const std::string& name) {
     if (name == "grip_compliance") return {0.15, 0.35, "share of the nominal clamped stiffness the grips take"};
     if (name == "strength_scatter") return {0.15, 0.35, "coefficient of variation of the bond strengths"};
     if (name == "helical_fibres") return {0.15, 0.35, "left torsion x (1 + h), right x (1 - h/3)"};
-    throw Error("continuum truth: unknown effect '" + name + "' (expected none or one of the catalogue)");
+    std::string known;
+    for (const auto& n : continuumTruthEffectNames()) known += (known.empty() ? "" : ", ") + n;
+    throw Error("continuum truth: unknown effect '" + name + "' (known: " + known + ")");
 }
 
 void ellipseSemiAxes(double radius, double aspect, double& a, double& b) {
