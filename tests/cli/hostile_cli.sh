@@ -142,4 +142,25 @@ run doe-cube 2 "limit is 2^20" -- doe factorial --factors 30
 mkdir -p overflow
 printf '{\n  "schema_version": 1,\n  "title": 1e999\n}\n' >overflow/study.json
 run json-overflow 1 "study.json:3:12" -- study check overflow
+
+# Stopped by a signal (Ctrl-C, or a scheduler's SIGTERM) mid-run: the
+# cooperative cancel, exit 130, its line on stderr, and no half-written output.
+for sig in INT TERM; do
+  "$bin" simulate --test bending --preset study-calibrated --out "signal-$sig" >"signal-$sig.out" 2>"signal-$sig.err" &
+  pid=$!
+  sleep 1
+  kill -s "$sig" "$pid"
+  wait "$pid"
+  code=$?
+  if [[ $code -ne 130 ]]; then
+    echo "FAIL signal-$sig: exit $code, expected 130" >&2
+    fails=$((fails + 1))
+  elif ! grep -q "cancelled; files written before the cancel are intact" "signal-$sig.err"; then
+    echo "FAIL signal-$sig: no cancel line on stderr" >&2
+    fails=$((fails + 1))
+  elif [[ -e "signal-$sig/bending_summary.json" ]]; then
+    echo "FAIL signal-$sig: a summary was written" >&2
+    fails=$((fails + 1))
+  fi
+done
 exit $((fails > 0))
