@@ -37,7 +37,6 @@ Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, 
     RunConditions conditions;
     conditions.kind = protocol.kind;
     conditions.moisturePct = protocol.moisturePct;
-    conditions.direction = protocol.direction == TwistDirection::None ? TwistDirection::Left : protocol.direction;
     const double labRate = protocol.rateSi > 0 ? protocol.rateSi : VirtualTestOptions::defaultLabRate(protocol.kind);
     {
         const double radius = geometry.radius_m > 0 ? geometry.radius_m : std::sqrt(sectionFor(geometry)->area() / std::numbers::pi);

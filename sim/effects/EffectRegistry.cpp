@@ -5,7 +5,6 @@
 #include "core/Error.h"
 #include "sim/effects/AxialGradientEffect.h"
 #include "sim/effects/GripComplianceEffect.h"
-#include "sim/effects/HelicalFibresEffect.h"
 #include "sim/effects/MoistureEffect.h"
 #include "sim/effects/RateEffect.h"
 #include "sim/effects/ShellCoreEffect.h"
@@ -37,9 +36,7 @@ struct Registered {
 // 3 mm, 2 rad there), the toe of a seating grip; a coefficient of variation
 // of 0.23 (Weibull modulus 5) is a wide scatter of bond strengths; n = 0.05
 // changes a response by 12 % per decade of speed; a moisture sensitivity of
-// 0.15 per (10 %)^2 takes 14 % off at 10 % from the optimum, 45 % at 20 %;
-// helical fibres at 30 degrees with a gain of 0.5 stiffen the bonds along
-// them by half when stretched.
+// 0.15 per (10 %)^2 takes 14 % off at 10 % from the optimum, 45 % at 20 %.
 const std::vector<Registered>& table() {
     static const std::vector<Registered> t = {
         {{"shell_core",
@@ -109,18 +106,6 @@ const std::vector<Registered>& table() {
              const double opt = valueOr(v, "moisture_optimum_pct", 70.0);
              auto e = std::make_unique<MoistureEffect>(a, opt, c.moisturePct);
              if (a == 0.0) return nullptr;
-             return e;
-         }},
-        {{"helical_fibres",
-          "fibres wound in a helix, stiff when stretched: left and right torsion differ, tension and torsion couple",
-          {{"helical_fibres_gain", "", "1", 0.0, 3.0, 0.0,
-            "normal stiffness and strength gain of a bond along the fibres where they are stretched", "", 0.5},
-           {"helical_fibres_angle_deg", "", "°", 0.0, 90.0, 30.0, "helix angle to the specimen's axis (left-handed)", "", 30.0}}},
-         [](const Values& v, const RunConditions& c) -> std::unique_ptr<Effect> {
-             const double g = valueOr(v, "helical_fibres_gain", 0.0);
-             const double a = valueOr(v, "helical_fibres_angle_deg", 30.0);
-             auto e = std::make_unique<HelicalFibresEffect>(g, a, c);
-             if (g == 0.0) return nullptr;
              return e;
          }},
     };

@@ -1,6 +1,5 @@
 #pragma once
 // What an effect of the loading conditions needs to know of the run.
-#include "core/Specimen.h"
 #include "core/TestRecord.h"
 
 namespace petiolab::sim {
@@ -14,8 +13,6 @@ struct RunConditions {
     double labStrainRate_per_s = 0.0;
     // The specimen's moisture content (%) as the lab recorded it; < 0 = unknown.
     double moisturePct = -1.0;
-    // The twist as the virtual test applies it (None means Left there).
-    TwistDirection direction = TwistDirection::None;
 };
 
 // The lab's strain rate of a test: tension rate / free length; torsion the

@@ -53,9 +53,8 @@ TEST(DiagnoseCli, WritesTheGapMapAndARerunSimulatesNothing) {
     const auto diagnosis = nlohmann::json::parse(first.out);
     EXPECT_EQ(diagnosis.at("gap_map"), j.at("gap_map"));
     // The effects the DEM declares, each ranked or called not testable:
-    // shell_core, axial_gradient, grip_compliance, strength_scatter, rate,
-    // moisture, helical_fibres.
-    EXPECT_EQ(diagnosis.at("ranking").size(), 7u);
+    // shell_core, axial_gradient, grip_compliance, strength_scatter, rate, moisture.
+    EXPECT_EQ(diagnosis.at("ranking").size(), 6u);
     EXPECT_TRUE(diagnosis.at("verdict").is_string());
 
     const Outcome second = run({"diagnose", study.string(), "--params", params, "--json"});

@@ -13,9 +13,6 @@
 //  - rate: bonds scale by (lab strain rate / reference)^n;
 //  - moisture: bonds scale by exp(-a ((w - w_opt) / 10 %)^2), w the
 //    specimen's recorded moisture content;
-//  - helical_fibres: a bond along the fibres gains g cos^2 where the test
-//    stretches them (by hand on a bond), so left torsion (stretched) is
-//    stiffer than right (compressed: the baseline bit for bit);
 //  - strength_scatter: the built strengths follow the Weibull law (K-S) about
 //    the calibrated mean, drawn from the seed;
 //  - shell_core with the shell through the whole section scales every bond's
@@ -42,7 +39,6 @@
 #include "sim/effects/StrengthScatterEffect.h"
 #include "sim/effects/AxialGradientEffect.h"
 #include "sim/effects/GripComplianceEffect.h"
-#include "sim/effects/HelicalFibresEffect.h"
 #include "sim/effects/MoistureEffect.h"
 
 using namespace petiolab;
@@ -149,7 +145,7 @@ TEST(Effects, TheCatalogueNamesItsEffectsAndRefusesBadValues) {
     std::vector<std::string> names;
     for (const auto& e : effectCatalogue()) names.push_back(e.name);
     EXPECT_NE(std::find(names.begin(), names.end(), "shell_core"), names.end());
-    for (const char* n : {"axial_gradient", "grip_compliance", "rate", "strength_scatter", "moisture", "helical_fibres"})
+    for (const char* n : {"axial_gradient", "grip_compliance", "rate", "strength_scatter", "moisture"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
     EXPECT_TRUE(isEffectParameter("shell_core_stiffness_ratio"));
     EXPECT_FALSE(isEffectParameter("bond_normal_stiffness_N_per_m3"));
@@ -183,7 +179,6 @@ TEST(Effects, AtTheirNullValuesARunIsTheBaselineBitForBit) {
     EXPECT_EQ(hashAfterSteps(withValues({{"grip_compliance_m_per_N", 0.0}, {"grip_slip_m", 0.0}, {"grip_slip_rad", 0.0}}), 300),
               baseline);
     EXPECT_EQ(hashAfterSteps(withValues({{"moisture_sensitivity", 0.0}, {"moisture_optimum_pct", 60.0}}), 300), baseline);
-    EXPECT_EQ(hashAfterSteps(withValues({{"helical_fibres_gain", 0.0}, {"helical_fibres_angle_deg", 45.0}}), 300), baseline);
     // And away from it the state differs (the hash sees the bonds).
     EXPECT_NE(hashAfterSteps(withValues({{"shell_core_thickness_m", 5e-4}, {"shell_core_stiffness_ratio", 2.0}}), 300), baseline);
 }
@@ -363,56 +358,4 @@ TEST(Effects, MoistureScalesTheBondsAboutItsOptimum) {
         return tensionForce(withValues({{"moisture_sensitivity", 0.15}, {"moisture_optimum_pct", 70.0}}), 0.0, moisturePct);
     };
     EXPECT_NEAR(force(50.0) / force(70.0), std::exp(-0.6), 0.005);
-}
-
-// helical_fibres, by hand on single bonds (helix at 45 degrees, g = 1): at
-// (y, z) = (0, 1 mm), e_theta = (0, -1, 0), so the fibre runs along
-// (cos 45, -sin 45, 0); a bond along it gains g, one along x gains g/2, one
-// across (z) nothing; under right torsion or above the bending neutral axis
-// (compressed fibres) nothing. Then DEM torsion runs to the same small angle:
-// to the left stiffer than the baseline, to the right the baseline exactly.
-TEST(Effects, HelicalFibresStiffenTheBondsAlongThemWhereTheTestStretchesThem) {
-    RunConditions left;
-    left.kind = TestKind::Torsion;
-    left.direction = TwistDirection::Left;
-    RunConditions right = left;
-    right.direction = TwistDirection::Right;
-    RunConditions bending;
-    bending.kind = TestKind::Bending;
-    const HelicalFibresEffect onLeft(1.0, 45.0, left), onRight(1.0, 45.0, right), inBending(1.0, 45.0, bending);
-    const BondProperties base{1e-4, 2e9, 3e9, 1e6, 7e5};
-    auto adjusted = [&base](const Effect& e, const Vec3& at, const Vec3& axis) {
-        BondProperties p = base;
-        BondSite s;
-        s.position = at;
-        s.axis = axis.normalized();
-        e.adjustBond(s, p);
-        return p;
-    };
-    const Vec3 top(5e-3, 0.0, 1e-3), bottom(5e-3, 0.0, -1e-3);
-    EXPECT_NEAR(adjusted(onLeft, top, Vec3(1, -1, 0)).normalStiffness_N_per_m3, 2.0 * base.normalStiffness_N_per_m3, 1e-3);
-    EXPECT_NEAR(adjusted(onLeft, top, Vec3(1, 0, 0)).normalStrength_Pa, 1.5 * base.normalStrength_Pa, 1e-6);
-    EXPECT_DOUBLE_EQ(adjusted(onLeft, top, Vec3(0, 0, 1)).normalStiffness_N_per_m3, base.normalStiffness_N_per_m3);
-    EXPECT_TRUE(adjusted(onRight, top, Vec3(1, -1, 0)) == base);
-    EXPECT_TRUE(adjusted(inBending, top, Vec3(1, 0, 0)) == base);
-    EXPECT_GT(adjusted(inBending, bottom, Vec3(1, 0, 0)).normalStiffness_N_per_m3, base.normalStiffness_N_per_m3);
-    EXPECT_DOUBLE_EQ(adjusted(onLeft, top, Vec3(1, -1, 0)).shearStiffness_N_per_m3, base.shearStiffness_N_per_m3);
-
-    auto torque = [](TwistDirection d, double gain) {
-        SimulationProtocol p;
-        p.kind = TestKind::Torsion;
-        p.direction = d;
-        p.endDisplacement = 0.02;  // rad: elastic
-        DemRunSettings s;
-        s.preset = "coarse";
-        NullFeedback quiet;
-        const ParameterSet set =
-            gain > 0 ? withValues({{"helical_fibres_gain", gain}, {"helical_fibres_angle_deg", 45.0}}) : withValues({});
-        return runDemTest(set, bar(), p, s, quiet).test.curve;
-    };
-    const Curve baseLeft = torque(TwistDirection::Left, 0.0), fibresLeft = torque(TwistDirection::Left, 1.0);
-    const Curve baseRight = torque(TwistDirection::Right, 0.0), fibresRight = torque(TwistDirection::Right, 1.0);
-    EXPECT_GT(std::abs(fibresLeft.y.back()), 1.05 * std::abs(baseLeft.y.back()));
-    EXPECT_TRUE(fibresRight.y == baseRight.y);
-    std::cout << "helical fibres 45 deg, g = 1: left torsion x" << fibresLeft.y.back() / baseLeft.y.back() << "\n";
 }
