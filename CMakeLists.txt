@@ -24,9 +24,15 @@ option(PETIOLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments t
 # (.ci/run builds the suite so after the normal one). Every finding stops the
 # test that made it: no recovery from undefined behaviour.
 set(PETIOLAB_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+# Checks taken back out of that list, e.g. alignment,null,object-size
+# (scripts/test-sanitize.sh says why it does).
+set(PETIOLAB_SANITIZE_OFF "" CACHE STRING "Comma-separated -fno-sanitize= list (empty: none)")
 if(PETIOLAB_SANITIZE)
   add_compile_options(-fsanitize=${PETIOLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${PETIOLAB_SANITIZE})
+  if(PETIOLAB_SANITIZE_OFF)
+    add_compile_options(-fno-sanitize=${PETIOLAB_SANITIZE_OFF})
+  endif()
 endif()
 if(PETIOLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -104,7 +104,10 @@ ReportDocument buildReport(const Study& study, const StudyAnalysisResult& analys
             if (std::find(pairs.begin(), pairs.end(), std::make_pair(g.quantity, g.testKind)) == pairs.end())
                 pairs.emplace_back(g.quantity, g.testKind);
         const auto shared = std::make_shared<const StudyAnalysisResult>(analysis);
-        for (const auto& [q, kind] : pairs) {
+        // Named copies, not a structured binding: Clang 14 (the fuzz and
+        // sanitizer builds) cannot capture a binding in a lambda.
+        for (const auto& pair : pairs) {
+            const std::string q = pair.first, kind = pair.second;
             doc.figure(q + " (" + kind + ") by part, direction and moisture group (mean ± SD)",
                        [shared, q, kind](QCustomPlot& plot) { drawGroupChart(plot, shared->groups, q, kind); });
             doc.figure(q + " (" + kind + ") by part, direction and moisture group (box chart)",

@@ -43,7 +43,10 @@ EffectRefitStep refitWithEffects(const Eigen::VectorXd& z, const Eigen::MatrixXd
     for (Eigen::Index r = 0; r < m; ++r) {
         const int i = fitted[static_cast<std::size_t>(r)];
         const double w = o.huberCap > 0 && std::abs(z(i)) > o.huberCap ? o.huberCap / std::abs(z(i)) : 1.0;
-        a.row(r) << w * base.row(i), w * effects.row(i);
+        // Only non-empty blocks: a row of a matrix without columns offsets
+        // its null data pointer (undefined behaviour, UBSan's pointer-overflow).
+        if (nb > 0) a.block(r, 0, 1, nb) = w * base.row(i);
+        if (ne > 0) a.block(r, nb, 1, ne) = w * effects.row(i);
         y(r) = w * z(i);
     }
     EffectRefitStep out;
