@@ -402,11 +402,14 @@ private slots:
         auto w = makeWindow();
         QVERIFY(w->openStudy(dir));
         QVERIFY(waitForAnalysis(*w, 120000));
-        const char* names[] = {"curves", "images", "simulation", "calibration"};
+        // One name per page: the sanitizer build found this list one short
+        // (an index past its end) once the Diagnosis page was added.
+        const std::vector<std::string> names = {"curves", "images", "simulation", "calibration", "diagnosis"};
+        QCOMPARE(w->pages()->count(), static_cast<int>(names.size()));
         for (int i = 0; i < w->pages()->count(); ++i) {
             w->pages()->setCurrentIndex(i);
             QTest::qWait(50);
-            const QString file = QString::fromStdString((testRoot() / (std::string("page-") + names[i] +
+            const QString file = QString::fromStdString((testRoot() / ("page-" + names[static_cast<std::size_t>(i)] +
                                                                         (i == 1 ? "-sample" : "") + ".png")).string());
             QVERIFY(w->grab().save(file));
             QVERIFY(QImage(file).width() >= 1000);
