@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
+#include "core/Units.h"
 
 namespace petiolab::sim {
 
@@ -17,22 +18,32 @@ double VirtualTestOptions::crossheadReading(double x, double y) const {
     return reading;
 }
 
-double VirtualTestOptions::defaultLabRate(TestKind k) {
+VirtualTestOptions::LabValue VirtualTestOptions::studyLabSpeed(TestKind k) {
     switch (k) {
-        case TestKind::Tension: return 0.05e-3;                                // 0.05 mm/s
-        case TestKind::Torsion: return 2.0 * std::numbers::pi / 60.0;          // 360 deg/min
-        case TestKind::Bending: return 5e-3;                                   // 5 mm/s
+        case TestKind::Tension: return {0.05, "mm/s"};
+        case TestKind::Torsion: return {360.0, "°/min"};
+        case TestKind::Bending: return {5.0, "mm/s"};
     }
-    return 0.0;
+    return {0.0, "mm/s"};
+}
+
+VirtualTestOptions::LabValue VirtualTestOptions::studyLabEnd(TestKind k) {
+    switch (k) {
+        case TestKind::Tension: return {3.0, "mm"};
+        case TestKind::Torsion: return {90.0, "°"};
+        case TestKind::Bending: return {8.0, "mm"};
+    }
+    return {0.0, "mm"};
+}
+
+double VirtualTestOptions::defaultLabRate(TestKind k) {
+    const LabValue v = studyLabSpeed(k);
+    return parseUnit(v.unit).toSi(v.value);
 }
 
 double VirtualTestOptions::defaultEndDisplacement(TestKind k) {
-    switch (k) {
-        case TestKind::Tension: return 3e-3;
-        case TestKind::Torsion: return 0.5 * std::numbers::pi;  // 90 deg
-        case TestKind::Bending: return 8e-3;
-    }
-    return 0.0;
+    const LabValue v = studyLabEnd(k);
+    return parseUnit(v.unit).toSi(v.value);
 }
 
 VirtualTest::VirtualTest(DemWorld& world, const SpecimenInfo& info, VirtualTestOptions options)

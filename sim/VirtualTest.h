@@ -85,8 +85,18 @@ struct VirtualTestOptions {
         return o.clampLengthFor(length_m);
     }
 
-    static double defaultLabRate(TestKind k);        // 0.05 mm/s, 360 deg/min, 5 mm/s (the study)
-    static double defaultEndDisplacement(TestKind k);
+    // The study's loading speed and extent in the lab's own units (DESIGN.md
+    // section 1): 0.05 mm/s, 360 °/min, 5 mm/s; to 3 mm, 90 °, 8 mm. The one
+    // place they are written: the SI defaults below, the CLI's and the
+    // Simulation page's defaults are all read from here.
+    struct LabValue {
+        double value;
+        const char* unit;  // a core/Units spelling
+    };
+    static LabValue studyLabSpeed(TestKind k);
+    static LabValue studyLabEnd(TestKind k);
+    static double defaultLabRate(TestKind k);  // studyLabSpeed in SI (m/s, rad/s)
+    static double defaultEndDisplacement(TestKind k);  // studyLabEnd in SI (m, rad)
 };
 
 struct VirtualTestResult {

@@ -20,6 +20,20 @@ foreach(_rule IN LISTS _rules)
     endif()
   endforeach()
 endforeach()
+# Issue 15: one place assembles a run from what a user asked for. Outside
+# sim/ itself, only app/workflow/ calls the solver's runDemTest (the CLI and
+# the GUI go through app/workflow's runLabSimulation, calibration and diagnosis
+# through the Simulator interface); tests and benchmarks drive it directly.
+foreach(_folder IN ITEMS core imaging fitting app/cli app/gui app/report)
+  file(GLOB_RECURSE _files "${ROOT}/${_folder}/*.h" "${ROOT}/${_folder}/*.cpp")
+  foreach(_file IN LISTS _files)
+    file(STRINGS "${_file}" _hits REGEX "runDemTest *\\(")
+    if(_hits)
+      message(SEVERE_ERROR "${_file}: assembles a run itself (runDemTest); use app/workflow's runLabSimulation: ${_hits}")
+      set(_failed TRUE)
+    endif()
+  endforeach()
+endforeach()
 if(_failed)
   message(FATAL_ERROR "layering rules broken")
 endif()

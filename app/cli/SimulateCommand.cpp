@@ -3,7 +3,6 @@
 #include "app/cli/OptionChecks.h"
 #include "app/cli/UsageError.h"
 #include <memory>
-#include <numbers>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -11,9 +10,11 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/JsonReader.h"
-#include "app/workflow/simulation/SimulatedRunAnalysis.h"
+#include "core/SignificantDigits.h"
+#include "app/workflow/simulation/LabSimulationRequest.h"
 #include "sim/DemRun.h"
 #include "sim/ModelParameters.h"
+#include "sim/VirtualTest.h"
 
 namespace petiolab::app {
 
@@ -25,10 +26,10 @@ struct SimulateOptions {
     std::string preset;
     double radius_mm = 0.0;
     std::string sectionFile;
-    double length_mm = 70.0;
+    double length_mm = LabSimulationRequest::kDefaultLength_mm;
     double resolution_mm = 0.0;
     double speed = 0.0;
-    double span_mm = 50.0;
+    double span_mm = LabSimulationRequest::kDefaultSpan_mm;
     double grip_mm = 0.0;  // 0 = a seventh of the length, at most 10 mm
     double end = 0.0;
     std::string direction = "left";
@@ -64,26 +65,21 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     if (o.paramsFile.empty() == o.preset.empty())
         throw UsageError("give exactly one of --params FILE.json or --preset NAME");
     if (o.radius_mm > 0 && !o.sectionFile.empty()) throw UsageError("give either --radius-mm or --section, not both");
-    const ParameterSet params = o.paramsFile.empty() ? sim::loadPreset(o.preset) : sim::readParameterSetFile(o.paramsFile);
+    if (o.vtkEvery > 0 && o.out.empty()) throw UsageError("--vtk-every needs --out DIR");
 
-    SpecimenGeometry g;
-    g.length_m = o.length_mm * 1e-3;
-    if (!o.sectionFile.empty()) {
-        g.sectionPolygon_m = readSection(o.sectionFile);
-        g.radiusKind = "polygon section";
-    } else {
-        g.radius_m = (o.radius_mm > 0 ? o.radius_mm : 3.5) * 1e-3;
-        g.radiusKind = o.radius_mm > 0 ? "as given" : "default 3.5 mm";
-    }
-    SimulationProtocol p;
-    p.kind = parseTestKind(o.test);
-    p.direction = p.kind == TestKind::Torsion ? parseTwistDirection(o.direction) : TwistDirection::None;
-    p.span_m = o.span_mm * 1e-3;
-    p.grip_m = o.grip_mm * 1e-3;
-    if (o.speed > 0) p.rateSi = p.kind == TestKind::Torsion ? o.speed * std::numbers::pi / 180.0 / 60.0 : o.speed * 1e-3;
-    if (o.end > 0) p.endDisplacement = p.kind == TestKind::Torsion ? o.end * std::numbers::pi / 180.0 : o.end * 1e-3;
+    LabSimulationRequest q;
+    q.parameters = o.paramsFile.empty() ? sim::loadPreset(o.preset) : sim::readParameterSetFile(o.paramsFile);
+    q.test = parseTestKind(o.test);
+    if (!o.sectionFile.empty()) q.sectionPolygon_m = readSection(o.sectionFile);
+    q.radius_mm = o.radius_mm;
+    q.length_mm = o.length_mm;
+    q.span_mm = o.span_mm;
+    q.grip_mm = o.grip_mm;
+    q.speed = o.speed;  // mm/s, or °/min for torsion: the request's default units
+    q.end = o.end;      // mm or °
+    q.direction = q.test == TestKind::Torsion ? parseTwistDirection(o.direction) : TwistDirection::None;
 
-    sim::DemRunSettings s;
+    sim::DemRunSettings& s = q.settings;
     s.preset = o.quality;
     s.diameter_m = o.resolution_mm * 1e-3;
     s.speedup = o.speedup;
@@ -95,18 +91,18 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     s.threads = o.threads;
     s.outDir = o.out;
     s.vtkEvery = o.vtkEvery;
-    if (o.vtkEvery > 0 && o.out.empty()) throw UsageError("--vtk-every needs --out DIR");
 
     ctx.feedback.setLabel("simulate " + o.test);
-    const sim::DemRunReport r = sim::runDemTest(params, g, p, s, ctx.feedback);
+    const LabSimulationOutcome run = runLabSimulation(q, ctx.feedback);
+    const sim::DemRunReport& r = run.report;
     for (const auto& w : r.test.warnings) ctx.feedback.warning(w);
     // The features `petiolab calibrate` compares with the lab: the lab's curve
     // analysis of the simulated curve (smoothed peak, detected linear window).
     // The solver's own features above are quick reads (raw maximum, a fixed
     // window); on a noisy curve the two peaks differ.
-    const SimulatedRunAnalysis lab = analyseSimulatedRun(r, g, p);
+    const SimulatedRunAnalysis& lab = run.lab;
     if (o.json) {
-        ctx.out << simulatedRunSummaryJson(r, g, p, params.name, lab) << "\n";
+        ctx.out << simulatedRunSummaryJson(r, run.run.geometry, run.run.protocol, q.parameters.name, lab) << "\n";
         return;
     }
     ctx.out << o.test << ": " << r.info.particles << " spheres, " << r.info.bonds << " bonds, time step "
@@ -127,6 +123,16 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
         if (f.find(".vtp") == std::string::npos) ctx.out << "  wrote " << f << "\n";
 }
 
+// "0.05 mm/s, 360 °/min, 5 mm/s" (tension, torsion, bending), from their one source.
+std::string studySpeeds() {
+    std::string text;
+    for (const TestKind k : {TestKind::Tension, TestKind::Torsion, TestKind::Bending}) {
+        const auto v = sim::VirtualTestOptions::studyLabSpeed(k);
+        text += (text.empty() ? "" : ", ") + significantDigits(v.value, 3) + " " + v.unit;
+    }
+    return text;
+}
+
 }  // namespace
 
 void addSimulateCommand(CLI::App& app, CliContext& ctx) {
@@ -135,7 +141,9 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--test", o->test, "tension | torsion | bending")->required();
     cmd->add_option("--params", o->paramsFile, "Parameter set JSON {name, values, options}");
     cmd->add_option("--preset", o->preset, "Shipped parameter preset (resources/presets), e.g. study-calibrated");
-    cmd->add_option("--radius-mm", o->radius_mm, "Radius of the circular model section (mm; default 3.5)")
+    cmd->add_option("--radius-mm", o->radius_mm,
+                    "Radius of the circular model section (mm; default " +
+                        significantDigits(LabSimulationRequest::kDefaultRadius_mm, 3) + ")")
         ->check(checks::positive());
     cmd->add_option("--section", o->sectionFile, "Section JSON {\"polygon_mm\": [[y, z], ...]} instead of a circle");
     cmd->add_option("--length-mm", o->length_mm, "Specimen length (mm)")
@@ -144,7 +152,7 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--resolution-mm", o->resolution_mm, "Particle diameter (mm; default from --quality)")
         ->check(checks::positive());
     cmd->add_option("--speed", o->speed, "Lab loading speed: mm/s (tension, bending) or deg/min (torsion); "
-                                         "default the study's 0.05 mm/s, 360 deg/min, 5 mm/s")
+                                         "default the study's " + studySpeeds())
         ->check(checks::positive());
     cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->check(checks::positive())->capture_default_str();
     cmd->add_option("--grip-mm", o->grip_mm,

@@ -35,6 +35,7 @@
 #include "imaging/SectionResult.h"
 #include "sim/ModelParameters.h"
 #include "sim/VirtualTest.h"
+#include "app/workflow/simulation/LabSimulationRequest.h"
 
 namespace petiolab::app {
 
@@ -161,11 +162,12 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     ramp_->setValue(ramp_->minimum());
     ramp_->setSpecialValueText(tr("one natural period"));
     ramp_->setToolTip(tr("Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start)"));
-    length_->setValue(70.0);
-    span_->setValue(50.0);
+    // The defaults of `petiolab simulate`, from the one place they are written.
+    length_->setValue(LabSimulationRequest::kDefaultLength_mm);
+    span_->setValue(LabSimulationRequest::kDefaultSpan_mm);
     grip_->setSpecialValueText(tr("a seventh of the length, at most 10 mm"));
     grip_->setToolTip(tr("Length held in each grip (tension, torsion): the free length is the rest"));
-    radius_->setValue(2.5);
+    radius_->setValue(LabSimulationRequest::kDefaultRadius_mm);
 
     auto* form = new QFormLayout;
     form->addRow(tr("Parameter preset"), preset_);
@@ -281,11 +283,12 @@ void SimulationPage::testKindChanged(int index) {
     // The study's speeds (DESIGN.md section 1) in the lab's units.
     const TestKind k = index == 2 ? TestKind::Torsion : index == 1 ? TestKind::Tension : TestKind::Bending;
     const bool torsion = k == TestKind::Torsion;
-    speed_->setSuffix(torsion ? " °/min" : " mm/s");
-    speed_->setValue(torsion ? 360.0 : k == TestKind::Tension ? 0.05 : 5.0);
-    end_->setSuffix(torsion ? " °" : " mm");
-    end_->setToolTip(tr("Stop after this displacement or angle; 0 = %1")
-                         .arg(torsion ? tr("90 °") : k == TestKind::Tension ? tr("3 mm") : tr("8 mm")));
+    const auto speed = sim::VirtualTestOptions::studyLabSpeed(k);
+    const auto end = sim::VirtualTestOptions::studyLabEnd(k);
+    speed_->setSuffix(QString(" ") + QString::fromUtf8(speed.unit));
+    speed_->setValue(speed.value);
+    end_->setSuffix(QString(" ") + QString::fromUtf8(end.unit));
+    end_->setToolTip(tr("Stop after this displacement or angle; 0 = %1 %2").arg(end.value).arg(QString::fromUtf8(end.unit)));
     direction_->setEnabled(torsion);
     span_->setEnabled(k == TestKind::Bending);
     grip_->setEnabled(k != TestKind::Bending);
@@ -300,61 +303,54 @@ TestKind SimulationPage::kind() const {
     return i == 2 ? TestKind::Torsion : i == 1 ? TestKind::Tension : TestKind::Bending;
 }
 
-SimulationPage::Inputs SimulationPage::inputs() const {
-    Inputs in;
+LabSimulationRequest SimulationPage::request() const {
+    LabSimulationRequest q;
     const int pi = std::clamp(preset_->currentIndex(), 0, static_cast<int>(presets_.size()) - 1);
-    in.parameters = presets_[static_cast<std::size_t>(pi)];
+    q.parameters = presets_[static_cast<std::size_t>(pi)];
     // A factor the user left at the preset's shown value keeps the preset's
     // exact SI value: 3.12 × 1e9 in floating point need not be the file's 3.12e9,
     // and the page must give the same numbers as `petiolab simulate --preset`.
     const QDoubleSpinBox* boxes[] = {sn_, st_, sigma_, tau_, scale_};
     bool edited = false;
     for (int i = 0; i < 5; ++i) {
-        const double exact = in.parameters.get(kFactors[i].key, 0.0);
+        const double exact = q.parameters.get(kFactors[i].key, 0.0);
         const double shownPreset = std::round(exact / kFactors[i].factor * 1000.0) / 1000.0;
         if (std::abs(boxes[i]->value() - shownPreset) < 0.5e-3) continue;
-        in.parameters.values[kFactors[i].key] = boxes[i]->value() * kFactors[i].factor;
+        q.parameters.values[kFactors[i].key] = boxes[i]->value() * kFactors[i].factor;
         edited = true;
     }
-    if (edited) in.parameters.name += " (edited)";
+    if (edited) q.parameters.name += " (edited)";
 
-    in.geometry.length_m = length_->value() * 1e-3;
+    q.test = kind();
+    q.length_mm = length_->value();
     if (specimen_->currentIndex() == 1 && !section_.empty()) {
-        in.geometry.sectionPolygon_m = section_;
-        in.geometry.radiusKind = "polygon section of " + sectionLabel_.toStdString();
+        q.sectionPolygon_m = section_;
+        q.sectionLabel = sectionLabel_.toStdString();
     } else {
-        in.geometry.radius_m = radius_->value() * 1e-3;
-        in.geometry.radiusKind = "as given";
+        q.radius_mm = radius_->value();
     }
-    in.protocol.kind = kind();
-    const bool torsion = in.protocol.kind == TestKind::Torsion;
-    in.protocol.direction = torsion ? (direction_->currentIndex() == 1 ? TwistDirection::Right : TwistDirection::Left)
-                                    : TwistDirection::None;
-    in.protocol.span_m = span_->value() * 1e-3;
-    if (in.protocol.kind != TestKind::Bending) {
-        in.protocol.grip_m = grip_->value() * 1e-3;
-        sim::VirtualTestOptions clamps;
-        clamps.setLabGrip(in.protocol.grip_m);
-        clamps.checkClamps(in.geometry.length_m);  // the run's own message, before a run starts
-    }
-    // Lab units to SI exactly as `petiolab simulate` converts them.
-    in.protocol.rateSi = torsion ? speed_->value() * std::numbers::pi / 180.0 / 60.0 : speed_->value() * 1e-3;
-    if (end_->value() > 0)
-        in.protocol.endDisplacement = torsion ? end_->value() * std::numbers::pi / 180.0 : end_->value() * 1e-3;
-    if (in.protocol.kind == TestKind::Bending && in.protocol.span_m >= in.geometry.length_m)
-        throw Error("the bending span (" + std::to_string(span_->value()) + " mm) must be shorter than the specimen");
-    in.settings.preset = quality_->currentText().toStdString();
-    in.settings.rampFraction = ramp_->value() <= ramp_->minimum() ? -1.0 : ramp_->value();
-    in.settings.seed = static_cast<std::uint64_t>(seed_->value());
-    in.settings.threads = threads_->value();
-    return in;
+    q.direction = direction_->currentIndex() == 1 ? TwistDirection::Right : TwistDirection::Left;
+    q.span_mm = span_->value();
+    if (q.test != TestKind::Bending) q.grip_mm = grip_->value();
+    // In the units the boxes show (the request's defaults: mm/s or °/min, mm or °).
+    q.speed = speed_->value();
+    q.end = end_->value();
+    q.settings.preset = quality_->currentText().toStdString();
+    q.settings.rampFraction = ramp_->value() <= ramp_->minimum() ? -1.0 : ramp_->value();
+    q.settings.seed = static_cast<std::uint64_t>(seed_->value());
+    q.settings.threads = threads_->value();
+    return q;
 }
+
+SimulationPage::Inputs SimulationPage::inputs() const { return assembleRun(request()); }
 
 int SimulationPage::run() {
     if (job_ != 0) return 0;
+    LabSimulationRequest request;
     Inputs in;
     try {
-        in = inputs();
+        request = this->request();
+        in = assembleRun(request);
     } catch (const std::exception& e) {
         status_->setText(tr("cannot run: %1").arg(QString::fromStdString(e.what())));
         return 0;
@@ -369,7 +365,7 @@ int SimulationPage::run() {
     }
     const std::filesystem::path outDir = std::filesystem::path(folder->path().toStdString()) / "run";
     const std::filesystem::path vtkDir = outDir / "vtk";
-    in.settings.outDir = outDir;
+    request.settings.outDir = outDir;
     const double end = in.protocol.endDisplacement > 0 ? in.protocol.endDisplacement
                                                        : sim::VirtualTestOptions::defaultEndDisplacement(in.protocol.kind);
     const int serial = ++serial_;
@@ -379,7 +375,7 @@ int SimulationPage::run() {
     co.length_m = in.geometry.length_m;
     auto capture = std::make_shared<SimLiveCapture>(this, [this](SimLiveFrame f) { showLive(f); }, co);
     auto vtk = std::make_shared<SimVtkRecorder>(vtkDir, end);
-    in.settings.onSample = [capture, vtk](const sim::DemWorld& world, const Curve& soFar) {
+    request.settings.onSample = [capture, vtk](const sim::DemWorld& world, const Curve& soFar) {
         capture->onSample(world, soFar);
         vtk->onSample(world, soFar);
     };
@@ -397,21 +393,16 @@ int SimulationPage::run() {
     plot_->yAxis->setLabel(a.yLabel);
     drawMeasured();
 
-    auto report = std::make_shared<sim::DemRunReport>();
-    auto lab = std::make_shared<app::SimulatedRunAnalysis>();
-    const Inputs jobInputs = in;
+    // The run `petiolab simulate` makes of the same request (runLabSimulation).
+    auto outcome = std::make_shared<LabSimulationOutcome>();
     const QString title = tr("Simulate %1 (%2)").arg(test_->currentText(), quality_->currentText());
     job_ = jobs_.start(
-        title,
-        [jobInputs, report, lab](Feedback& fb) {
-            *report = sim::runDemTest(jobInputs.parameters, jobInputs.geometry, jobInputs.protocol, jobInputs.settings, fb);
-            *lab = app::analyseSimulatedRun(*report, jobInputs.geometry, jobInputs.protocol);
-        },
-        [this, report, lab, in, folder, outDir, vtkDir, capture] {
+        title, [request, outcome](Feedback& fb) { *outcome = runLabSimulation(request, fb); },
+        [this, outcome, folder, outDir, vtkDir, capture] {
             auto r = std::make_shared<FinishedRun>();
-            r->report = *report;
-            r->lab = *lab;
-            r->inputs = in;
+            r->report = outcome->report;
+            r->lab = outcome->lab;
+            r->inputs = outcome->run;
             r->inputs.settings.onSample = nullptr;
             r->folder = folder;
             r->outDir = outDir;

@@ -2,7 +2,7 @@
 // The Simulation page: bond parameters with units and the shipped presets,
 // the specimen (a circle of given radius, or the section outline of the
 // Images page's analysed image), the test and its protocol, the resolution
-// preset, seed and threads; Run starts sim::runDemTest (the function behind
+// preset, seed and threads; Run starts runLabSimulation (the function behind
 // `petiolab simulate`, so the page gives the CLI's numbers) as a job on the
 // JobManager, with progress and cancel in the job dock. While it runs the
 // curve grows live and the side view of the specimen shows the spheres
@@ -20,6 +20,7 @@
 #include <QWidget>
 
 #include "app/gui/SimLiveFrame.h"
+#include "app/workflow/simulation/LabSimulationRequest.h"
 #include "app/workflow/simulation/SimulatedRunAnalysis.h"
 #include "core/ParameterSet.h"
 #include "core/Simulator.h"
@@ -48,13 +49,8 @@ class StudyDocument;
 class SimulationPage : public QWidget {
     Q_OBJECT
 public:
-    // What a run takes, built from the widgets (SI inside).
-    struct Inputs {
-        ParameterSet parameters;
-        SpecimenGeometry geometry;
-        SimulationProtocol protocol;
-        sim::DemRunSettings settings;  // outDir and onSample are set by run()
-    };
+    // What a run takes, assembled from the widgets' request (SI inside).
+    using Inputs = AssembledRun;
     // A run that reached its end. Its files stay in a temporary folder of the
     // page (runDemTest's outDir, plus the VTK series SimVtkRecorder wrote while
     // it ran) until the next run replaces it; export copies them atomically.
@@ -74,7 +70,12 @@ public:
     ~SimulationPage() override;
 
     void applyPreset(int index);
-    Inputs inputs() const;  // throws petiolab::Error on inconsistent input
+    // The widgets as a request in their own (lab) units, the one `petiolab
+    // simulate` fills from its options; run() adds the output folder and the
+    // live view. inputs() assembles it, and throws petiolab::Error on
+    // inconsistent input.
+    LabSimulationRequest request() const;
+    Inputs inputs() const;
     int run();              // starts a run; returns its job id, 0 when it could not start
     void cancel();
     bool isRunning() const { return job_ != 0; }

@@ -20,3 +20,7 @@ endforeach()
 if(TARGET petiolab_gui_report_test)
   add_dependencies(petiolab_gui_report_test petiolab petiolab-gui)
 endif()
+# The simulation test runs `petiolab simulate` beside the page.
+if(TARGET petiolab_gui_simulation_test)
+  add_dependencies(petiolab_gui_simulation_test petiolab)
+endif()

@@ -22,6 +22,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QUndoStack>
@@ -317,6 +318,59 @@ private slots:
         QCOMPARE(page.shownCurveY().back(), c.y.back() * 1e3);
         QCOMPARE(page.curvePlot()->xAxis->label(), QString("Angle (°)"));
         QCOMPARE(page.curvePlot()->yAxis->label(), QString("Torque (N·mm)"));
+    }
+
+    // Issue 15: `petiolab simulate` and the page fill one LabSimulationRequest
+    // and run it with runLabSimulation. The same right-handed torsion (lab
+    // units: °/min and °) from the CLI binary and from the page gives the same
+    // solver features and lab analysis, and the same files: the curve and bond
+    // break CSVs byte for byte, the summary JSON key for key except the
+    // wall-clock timings and the folder in its file paths.
+    void cliAndPageRunOneRequestAlike() {
+        const fs::path cliOut = testRoot() / "sim-cli-vs-page" / "cli";
+        fs::remove_all(cliOut.parent_path());
+        QProcess cli;
+        cli.setProcessChannelMode(QProcess::SeparateChannels);
+        cli.start(QString(PETIOLAB_BINARY_DIR) + "/bin/petiolab",
+                  {"simulate", "--test", "torsion", "--direction", "right", "--preset", "study-calibrated",
+                   "--radius-mm", "2", "--length-mm", "20", "--speed", "360", "--end", "10", "--quality", "coarse",
+                   "--seed", "1", "--threads", "1", "--out", QString::fromStdString(cliOut.string()), "--json"});
+        // Generous: a sanitized build runs the solver many times slower.
+        QVERIFY(cli.waitForFinished(900000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        const nlohmann::json cliJson = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        smallBending(page);
+        page.testCombo()->setCurrentIndex(2);
+        page.endSpin()->setValue(10.0);  // the speed box holds the study's 360 °/min
+        const auto combos = page.findChildren<QComboBox*>();
+        for (QComboBox* c : combos)
+            if (c->findText("right-handed") >= 0) c->setCurrentIndex(c->findText("right-handed"));
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page, 900000));
+        const SimulationPage::FinishedRun* r = page.result();
+        QVERIFY2(r != nullptr, qPrintable(page.statusLabel()->text()));
+
+        QVERIFY(r->lab.ok);
+        QVERIFY(cliJson.at("features") == nlohmann::json(r->report.test.features));
+        QVERIFY(cliJson.at("lab_analysis_features") == nlohmann::json(r->lab.features));
+        for (const std::string name : {"torsion_curve.csv", "torsion_bond_breaks.csv"})
+            QVERIFY2(readFile(cliOut / name) == readFile(r->outDir / name), name.c_str());
+        // The summaries both runs left in their folders.
+        auto comparable = [](nlohmann::json j) {
+            for (const char* timing : {"wall_time_s", "steps_per_s", "particle_steps_per_s", "bond_steps_per_s"})
+                j["diagnostics"].erase(timing);
+            for (auto& f : j["files"]) f = fs::path(f.get<std::string>()).filename().string();
+            return j;
+        };
+        const auto cliSummary = comparable(nlohmann::json::parse(readFile(cliOut / "torsion_summary.json")));
+        const auto pageSummary = comparable(nlohmann::json::parse(readFile(r->outDir / "torsion_summary.json")));
+        QVERIFY(cliSummary.contains("lab_analysis_features"));
+        QVERIFY2(cliSummary == pageSummary, nlohmann::json::diff(cliSummary, pageSummary).dump().c_str());
+        QCOMPARE(cliSummary["specimen"]["radius_kind"].get<std::string>(), std::string("as given"));
+        QCOMPARE(cliSummary["direction"].get<std::string>(), std::string("right"));
     }
 
     void cancelIsCleanAndANewRunWorks() {

@@ -5,7 +5,9 @@
 #include <map>
 #include <numbers>
 
+#include "app/workflow/simulation/LabSimulationRequest.h"
 #include "core/Error.h"
+#include "core/SignificantDigits.h"
 #include "fitting/calibration/LabFeatureSimulator.h"
 #include "sim/VirtualTest.h"
 
@@ -16,7 +18,7 @@ namespace {
 using nlohmann::json;
 using fitting::CalibrationTarget;
 constexpr double kPi = std::numbers::pi;
-constexpr double kDefaultRadius_m = 3.5e-3;
+constexpr double kDefaultRadius_m = LabSimulationRequest::kDefaultRadius_mm * 1e-3;  // as `petiolab simulate`
 
 bool accepted(const TestAnalysis& t, const TargetOptions& o) { return t.error.empty() && (!o.include || o.include(t)); }
 
@@ -176,10 +178,11 @@ ModelSection modelSection(const Study& study, const StudyAnalysisResult& a, Test
     if (areas.empty()) {
         m.radius_m = kDefaultRadius_m;
         m.isDefault = true;
-        m.source = study.images.empty()
-                       ? "DEFAULT 3.5 mm: the study has no section image and no section record (give --radius-mm)"
-                       : "DEFAULT 3.5 mm: no section image of the study could be analysed (see the warnings; give "
-                         "--radius-mm)";
+        const std::string fallback = "DEFAULT " + significantDigits(LabSimulationRequest::kDefaultRadius_mm, 3) + " mm: ";
+        m.source = fallback + (study.images.empty()
+                                   ? "the study has no section image and no section record (give --radius-mm)"
+                                   : "no section image of the study could be analysed (see the warnings; give "
+                                     "--radius-mm)");
         return m;
     }
     m.radius_m = std::sqrt(meanOf(areas) / kPi);
