@@ -7,6 +7,7 @@
 
 #include "app/workflow/AnalysisTables.h"
 #include "core/Error.h"
+#include "core/SectionRecord.h"
 #include "core/StudyIO.h"
 #include "imaging/SectionAnalyzer.h"
 #include "fitting/curves/TorsionalModulus.h"
@@ -40,34 +41,29 @@ std::pair<std::optional<double>, KSource> torsionConstantFor(const Study& study,
                                                              const json& sections) {
     if (options.userK_mm4) return {*options.userK_mm4 * kMm4, KSource::User};
     // Only positive, finite constants count (loadStudy has refused mistyped
-    // ones; a K_thin of 0 is a compact section's "no thin-wall K").
-    auto usable = [](const json& rec, const char* key) {
-        return rec.is_object() && rec.contains(key) && rec[key].is_number() && std::isfinite(rec[key].get<double>()) &&
-               rec[key].get<double>() > 0;
-    };
-    auto fromRecord = [&](const json& rec) -> std::pair<std::optional<double>, KSource> {
-        const bool hasSv = usable(rec, "K_saint_venant_mm4");
-        const bool hasThin = usable(rec, "K_thin_mm4");
-        if (hasSv && !(options.preferThinWall && hasThin))
-            return {rec["K_saint_venant_mm4"].get<double>() * kMm4, KSource::SaintVenant};
-        if (hasThin) return {rec["K_thin_mm4"].get<double>() * kMm4, KSource::ThinWall};
-        if (usable(rec, "K_mm4")) return {rec["K_mm4"].get<double>() * kMm4, KSource::StudyRecord};
+    // ones; a K_thin of 0 is a compact section's "no thin-wall K"): the typed
+    // record holds no others.
+    auto fromRecord = [&](const SectionRecord& rec) -> std::pair<std::optional<double>, KSource> {
+        if (rec.K_saintVenant_m4 && !(options.preferThinWall && rec.K_thinWall_m4))
+            return {rec.K_saintVenant_m4, KSource::SaintVenant};
+        if (rec.K_thinWall_m4) return {rec.K_thinWall_m4, KSource::ThinWall};
+        if (rec.K_m4) return {rec.K_m4, KSource::StudyRecord};
         return {std::nullopt, KSource::None};
     };
     // Trust order: the specimen's own section image, its own record, then a
     // representative section image of its part.
     if (sections.contains(specimenId)) {
-        auto r = fromRecord(sections[specimenId]);
+        auto r = fromRecord(sectionRecordFromJson(sections[specimenId]));
         if (r.first) return r;
     }
-    const json& stored = study.results.contains("sections") ? study.results["sections"] : json::object();
-    if (stored.is_object() && stored.contains(specimenId) && stored[specimenId].is_object()) {
-        auto r = fromRecord(stored[specimenId]);
+    const auto stored = storedSectionRecords(study);
+    if (const auto it = stored.find(specimenId); it != stored.end()) {
+        auto r = fromRecord(it->second);
         if (r.first) return r;
     }
     const Specimen* sp = study.findSpecimen(specimenId);
     if (sp && !sp->part.empty() && sections.contains("part:" + sp->part))
-        return fromRecord(sections["part:" + sp->part]);
+        return fromRecord(sectionRecordFromJson(sections["part:" + sp->part]));
     return {std::nullopt, KSource::None};
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/workflow/simulation/LabSimulationRequest.h"
 #include "core/Error.h"
+#include "core/SectionRecord.h"
 #include "core/SignificantDigits.h"
 #include "fitting/calibration/LabFeatureSimulator.h"
 #include "sim/VirtualTest.h"
@@ -35,18 +36,9 @@ const fitting::CurveFeatures* curveFeatures(const TestAnalysis& t) {
     return nullptr;
 }
 
-// Area (m^2) of a section record: an analysed image's area_mm2, a record's
+// Area (m^2) of a section result: an analysed image's area_mm2, a record's
 // area_mm2, or U x t of the thin-wall U (DESIGN.md).
-std::optional<double> areaOf(const json& rec) {
-    if (!rec.is_object()) return std::nullopt;
-    const auto a = rec.find("area_mm2");
-    if (a != rec.end() && a->is_number() && a->get<double>() > 0) return a->get<double>() * 1e-6;
-    const auto U = rec.find("U_mm"), t = rec.find("t_mm");
-    if (U != rec.end() && t != rec.end() && U->is_number() && t->is_number() && U->get<double>() > 0 &&
-        t->get<double>() > 0)
-        return U->get<double>() * t->get<double>() * 1e-6;
-    return std::nullopt;
-}
+std::optional<double> areaOf(const json& rec) { return sectionRecordFromJson(rec).area(); }
 
 // Where a specimen's section comes from, most specific first: its own image,
 // its own record, an image of its part.
@@ -54,9 +46,9 @@ std::optional<std::pair<double, std::string>> sectionArea(const Study& study, co
                                                           const std::string& specimenId) {
     if (a.sections.contains(specimenId))
         if (auto A = areaOf(a.sections[specimenId])) return std::make_pair(*A, std::string("its section image"));
-    const auto recs = study.results.find("sections");
-    if (recs != study.results.end() && recs->is_object() && recs->contains(specimenId))
-        if (auto A = areaOf((*recs)[specimenId])) return std::make_pair(*A, std::string("its section record"));
+    const auto stored = storedSectionRecords(study);
+    if (const auto it = stored.find(specimenId); it != stored.end())
+        if (auto A = it->second.area()) return std::make_pair(*A, std::string("its section record"));
     const Specimen* sp = study.findSpecimen(specimenId);
     if (sp && !sp->part.empty() && a.sections.contains("part:" + sp->part))
         if (auto A = areaOf(a.sections["part:" + sp->part]))
@@ -169,10 +161,9 @@ ModelSection modelSection(const Study& study, const StudyAnalysisResult& a, Test
         for (const auto& [key, rec] : a.sections.items())
             if (auto A = areaOf(rec)) areas.push_back(*A);
         if (!areas.empty()) from = std::to_string(areas.size()) + " section image(s) of other specimens";
-        const auto recs = study.results.find("sections");
-        if (areas.empty() && recs != study.results.end() && recs->is_object())
-            for (const auto& [key, rec] : recs->items())
-                if (auto A = areaOf(rec)) areas.push_back(*A);
+        if (areas.empty())
+            for (const auto& [key, rec] : storedSectionRecords(study))
+                if (auto A = rec.area()) areas.push_back(*A);
         if (!areas.empty() && from.empty()) from = std::to_string(areas.size()) + " section record(s) of other specimens";
     }
     if (areas.empty()) {
