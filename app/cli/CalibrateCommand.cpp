@@ -25,7 +25,7 @@ struct CalibrateOptions {
     std::string factors;   // names of the factors given in --ranges
     std::string ranges = "data";  // data | study | name:low:high,...
     std::string holdout = "auto";
-    std::string base = "study-calibrated";
+    std::string base = CalibrationWorkflowOptions::kDefaultBasePreset;
     std::string preset = "coarse";
     int replicates = 1;
     int jobs = 0;
@@ -108,7 +108,7 @@ void addCalibrateCommand(CLI::App& app, CliContext& ctx) {
     cmd->add_option("--holdout", o->holdout,
                     "Validation: auto (leave one test kind out, default), none, test kinds or <test>.<feature> "
                     "(held out of the calibration), or a group part=..., moisture_group=..., direction=...");
-    cmd->add_option("--base", o->base, "Preset with every other model parameter");
+    cmd->add_option("--base", o->base, "Preset with every other model parameter")->capture_default_str();
     cmd->add_option("--preset", o->preset, "Resolution preset: coarse, default, fine");
     cmd->add_option("--replicates", o->replicates, "Packing seeds per design point (pure error)")
         ->check(checks::integerBetween(1, 100));

@@ -51,7 +51,7 @@ void run(const GapBenchmarkCliOptions& o, CliContext& ctx) {
     // The calibration `petiolab calibrate` runs, without its validation folds
     // and identifiability runs: the diagnosis reads only the optimum.
     CalibrationWorkflowOptions c;
-    c.base = sim::loadPreset("study-calibrated");
+    c.base = sim::loadPreset(CalibrationWorkflowOptions::kDefaultBasePreset);
     c.preset = o.preset;
     c.jobs = o.jobs;
     c.seed = o.seed;

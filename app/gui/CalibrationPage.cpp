@@ -212,7 +212,7 @@ int CalibrationPage::startCalibration() {
     CalibrationWorkflowOptions options = options_;
     if (!customSetup_) {
         try {
-            options.base = sim::loadPreset("study-calibrated");  // the CLI's --base default
+            options.base = sim::loadPreset(CalibrationWorkflowOptions::kDefaultBasePreset);
         } catch (const Error& e) {
             status_->setText(tr("Cannot run: %1").arg(QString::fromStdString(e.message())));
             return 0;

@@ -1,5 +1,11 @@
 # Qt Test widget tests, run in Qt's offscreen platform (no display needed).
 find_package(Qt6 REQUIRED COMPONENTS Test)
+# The widget tests run the solver; under the sanitizers it is about ten times
+# slower (scripts/test-sanitize.sh), so they get longer there.
+set(_gui_timeout 300)
+if(PETIOLAB_SANITIZE)
+  set(_gui_timeout 1500)
+endif()
 file(GLOB _gui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(_src ${_gui_tests})
   get_filename_component(_name ${_src} NAME_WE)
@@ -13,7 +19,7 @@ foreach(_src ${_gui_tests})
     PETIOLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME gui.${_name} COMMAND ${_target})
   set_tests_properties(gui.${_name} PROPERTIES
-    LABELS gui TIMEOUT 300
+    LABELS gui TIMEOUT ${_gui_timeout}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
 # The report test runs the two front ends headless.

@@ -102,7 +102,10 @@ sim::DemRunReport directSmallBending(double rampFraction = -1.0) {
     return sim::runDemTest(sim::loadPreset("study-calibrated"), g, p, s, fb);
 }
 
-bool waitForRun(SimulationPage& page, int timeoutMs = 60000) {
+// A ceiling, not a measure: a run ends long before it in the normal build;
+// the sanitized build's solver is about ten times slower (CTest's timeout
+// bounds the whole test).
+bool waitForRun(SimulationPage& page, int timeoutMs = 600000) {
     QElapsedTimer t;
     t.start();
     while (page.isRunning() && t.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
@@ -444,7 +447,7 @@ private slots:
         QElapsedTimer elapsed;
         elapsed.start();
         QVERIFY(page.run() != 0);
-        QVERIFY(waitForRun(page, 120000));
+        QVERIFY(waitForRun(page));
         timer.stop();
         QVERIFY(page.result() != nullptr);
         const QString info = QString("%1 ticks in %2 ms, longest gap %3 ms, %4 live frames")
@@ -576,7 +579,7 @@ private slots:
         page.spanSpin()->setValue(50.0);
         page.endSpin()->setValue(0.0);
         QVERIFY(page.run() != 0);
-        QVERIFY(waitForRun(page, 120000));
+        QVERIFY(waitForRun(page));
         QVERIFY(page.result() != nullptr);
         // The first measured bending test of the sample study.
         std::string testId;

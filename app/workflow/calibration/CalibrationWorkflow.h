@@ -31,6 +31,9 @@
 namespace petiolab::app {
 
 struct CalibrationWorkflowOptions {
+    // The preset every parameter not calibrated is taken from, unless the user
+    // names another (`petiolab calibrate --base`, the Calibration page).
+    static constexpr const char* kDefaultBasePreset = "study-calibrated";
     // "<test kind>.<feature>[:weight]"; empty = the study's joint targets
     // (defaultTargetSpecs: every kind's slope, peak and peak position).
     std::vector<std::string> targets;
