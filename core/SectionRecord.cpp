@@ -47,4 +47,12 @@ std::map<std::string, SectionRecord> storedSectionRecords(const Study& study) {
     return out;
 }
 
+std::optional<SectionRecord> storedSectionRecord(const Study& study, const std::string& key) {
+    const auto sections = study.results.find("sections");
+    if (sections == study.results.end() || !sections->is_object()) return std::nullopt;
+    const auto it = sections->find(key);
+    if (it == sections->end()) return std::nullopt;
+    return sectionRecordFromJson(*it);
+}
+
 }  // namespace petiolab

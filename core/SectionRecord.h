@@ -36,5 +36,8 @@ SectionRecord sectionRecordFromJson(const nlohmann::json& record);
 
 // The records a study stores under results.sections, by key (none: empty).
 std::map<std::string, SectionRecord> storedSectionRecords(const Study& study);
+// The one stored under `key` (a specimen id or "part:NAME"), if any: what a
+// per-test lookup reads, without parsing every other record.
+std::optional<SectionRecord> storedSectionRecord(const Study& study, const std::string& key);
 
 }  // namespace petiolab

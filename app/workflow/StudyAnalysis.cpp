@@ -56,9 +56,8 @@ std::pair<std::optional<double>, KSource> torsionConstantFor(const Study& study,
         auto r = fromRecord(sectionRecordFromJson(sections[specimenId]));
         if (r.first) return r;
     }
-    const auto stored = storedSectionRecords(study);
-    if (const auto it = stored.find(specimenId); it != stored.end()) {
-        auto r = fromRecord(it->second);
+    if (const auto stored = storedSectionRecord(study, specimenId)) {
+        auto r = fromRecord(*stored);
         if (r.first) return r;
     }
     const Specimen* sp = study.findSpecimen(specimenId);

@@ -49,6 +49,8 @@ TEST(SectionRecord, StoredRecordsOfAStudyByKey) {
     ASSERT_EQ(stored.size(), 2u);
     EXPECT_DOUBLE_EQ(*stored.at("S1").K_m4, 40.0e-12);
     EXPECT_DOUBLE_EQ(*stored.at("part:tip").area(), 9.0e-6);
+    EXPECT_DOUBLE_EQ(*storedSectionRecord(study, "S1")->K_m4, 40.0e-12);
+    EXPECT_FALSE(storedSectionRecord(study, "S2").has_value());
     study.results["sections"] = nlohmann::json::array();
     EXPECT_TRUE(storedSectionRecords(study).empty());
 }

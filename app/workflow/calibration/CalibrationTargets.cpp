@@ -46,9 +46,8 @@ std::optional<std::pair<double, std::string>> sectionArea(const Study& study, co
                                                           const std::string& specimenId) {
     if (a.sections.contains(specimenId))
         if (auto A = areaOf(a.sections[specimenId])) return std::make_pair(*A, std::string("its section image"));
-    const auto stored = storedSectionRecords(study);
-    if (const auto it = stored.find(specimenId); it != stored.end())
-        if (auto A = it->second.area()) return std::make_pair(*A, std::string("its section record"));
+    if (const auto stored = storedSectionRecord(study, specimenId))
+        if (auto A = stored->area()) return std::make_pair(*A, std::string("its section record"));
     const Specimen* sp = study.findSpecimen(specimenId);
     if (sp && !sp->part.empty() && a.sections.contains("part:" + sp->part))
         if (auto A = areaOf(a.sections["part:" + sp->part]))
