@@ -2,9 +2,9 @@
 # The whole CTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in ${SANITIZE_BUILD_DIR:-build-sanitize}; extra arguments go to ctest.
 # Any report fails the test that produced it (-fno-sanitize-recover=all, and
-# ASan/LSan/UBSan halt with an error exit). Leaks inside system libraries we
-# do not own (fontconfig, Qt's platform plugins) would be suppressed by name in
-# tests/sanitizer/lsan.supp; none of ours are.
+# ASan/LSan/UBSan halt with an error exit). Known false leaks inside system
+# libraries we do not own (glibc's dlerror buffer) are suppressed by name in
+# tests/sanitizer/lsan.supp, each with its reason; none of ours are.
 #
 # Why this build, measured on a DEM bending test of 1.5 s in the normal build
 # (README, "Continuous checks"):
