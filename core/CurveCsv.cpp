@@ -10,6 +10,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Excerpt.h"
+#include "core/TestKindTraits.h"
 #include "core/TextEncoding.h"
 
 namespace petiolab {
@@ -95,24 +96,8 @@ struct QuantityChoice {
 };
 
 QuantityChoice choiceFor(TestKind kind) {
-    switch (kind) {
-        case TestKind::Torsion:
-            return {{"angle", "rotation", "twist", "twist angle", "rotation angle", "theta"},
-                    Dimension::Angle,
-                    {"torque", "moment", "torsional moment"},
-                    Dimension::Torque};
-        case TestKind::Tension:
-            return {{"displacement", "extension", "elongation", "stroke", "position", "deformation"},
-                    Dimension::Length,
-                    {"force", "load", "tensile force"},
-                    Dimension::Force};
-        case TestKind::Bending:
-            return {{"deflection", "displacement", "stroke", "position", "deformation"},
-                    Dimension::Length,
-                    {"force", "load", "bending force"},
-                    Dimension::Force};
-    }
-    return {};
+    const TestKindTraits& t = traitsOf(kind);
+    return {t.xColumns, t.x.dimension, t.yColumns, t.y.dimension};
 }
 
 int findColumn(const CsvTable& table, const std::vector<std::string>& names) {

@@ -8,6 +8,7 @@
 #include "core/Excerpt.h"
 #include "core/JsonReader.h"
 #include "core/JsonText.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab {
 
@@ -50,7 +51,7 @@ Specimen specimenFromJson(const JsonReader& r) {
 json testToJson(const TestRecord& t) {
     json j{{"id", t.id}, {"specimen", t.specimenId}, {"kind", toString(t.kind)}, {"curve_file", t.curveFile}};
     if (t.rateSi) {
-        if (t.kind == TestKind::Torsion)
+        if (traitsOf(t.kind).angular)
             j["speed_deg_per_min"] = *t.rateSi / kDegPerMinToRadPerS;
         else
             j["speed_mm_per_s"] = *t.rateSi * 1e3;

@@ -2,17 +2,11 @@
 
 #include "core/Error.h"
 #include "core/Excerpt.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab {
 
-std::string toString(TestKind k) {
-    switch (k) {
-        case TestKind::Tension: return "tension";
-        case TestKind::Torsion: return "torsion";
-        case TestKind::Bending: return "bending";
-    }
-    return "unknown";
-}
+std::string toString(TestKind k) { return traitsOf(k).name; }
 
 TestKind parseTestKind(const std::string& text) {
     std::string t;
@@ -21,7 +15,8 @@ TestKind parseTestKind(const std::string& text) {
     if (t == "torsion" || t == "torsional") return TestKind::Torsion;
     if (t == "bending" || t == "three-point-bending" || t == "3pb" || t == "three_point_bending")
         return TestKind::Bending;
-    throw Error("unknown test kind '" + excerpt(text) + "' (expected tension, torsion or bending)");
+    if (t == "compression" || t == "compressive" || t == "uniaxial-compression") return TestKind::Compression;
+    throw Error("unknown test kind '" + excerpt(text) + "' (expected " + testKindChoices() + ")");
 }
 
 }  // namespace petiolab

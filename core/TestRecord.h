@@ -7,7 +7,8 @@
 
 namespace petiolab {
 
-enum class TestKind { Tension, Torsion, Bending };
+// The kinds of lab test; what each measures is in core/TestKindTraits.
+enum class TestKind { Tension, Torsion, Bending, Compression };
 
 std::string toString(TestKind k);
 TestKind parseTestKind(const std::string& text);  // throws Error

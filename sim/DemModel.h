@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/Simulator.h"
+#include "core/TestKindTraits.h"
 #include "sim/DemWorld.h"
 #include "sim/ModelParameters.h"
 #include "sim/Packing.h"
@@ -37,8 +38,8 @@ struct ResolutionPreset {
     // staircase curve), 1 / (2 N) of the force after N round trips: those tests
     // get more periods.
     double loadingPeriods = 8.0;       // bending
-    double wavePeriods = 24.0;         // tension, torsion
-    double loadingPeriodsFor(TestKind kind) const { return kind == TestKind::Bending ? loadingPeriods : wavePeriods; }
+    double wavePeriods = 24.0;         // the clamped tests: tension, torsion, compression
+    double loadingPeriodsFor(TestKind kind) const { return traitsOf(kind).spanned ? loadingPeriods : wavePeriods; }
     double localDamping = 0.7;
     double massScale = 1.0;
     // Rotational inertia scaling: the bonds' rotational (twist/bend) stiffness sets

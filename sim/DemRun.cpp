@@ -13,6 +13,7 @@
 #include "sim/NaturalPeriod.h"
 #include "sim/RunOutputs.h"
 #include "sim/effects/EffectRegistry.h"
+#include "sim/protocols/ProtocolRegistry.h"
 
 namespace petiolab::sim {
 
@@ -38,30 +39,27 @@ Attempt prepare(const ModelParameters& model, const SpecimenGeometry& geometry, 
     conditions.kind = protocol.kind;
     conditions.moisturePct = protocol.moisturePct;
     const double labRate = protocol.rateSi > 0 ? protocol.rateSi : VirtualTestOptions::defaultLabRate(protocol.kind);
-    {
-        const double radius = geometry.radius_m > 0 ? geometry.radius_m : std::sqrt(sectionFor(geometry)->area() / std::numbers::pi);
-        const double free = protocol.kind == TestKind::Bending
-                                ? protocol.span_m
-                                : geometry.length_m - 2.0 * VirtualTestOptions::clampLengthFor(geometry.length_m, protocol.grip_m);
-        conditions.labStrainRate_per_s = labStrainRate(protocol.kind, labRate, radius, free);
-    }
-    a.model = buildDemModel(model, geometry, po, preset.massScale, s.threads, preset.inertiaScale, conditions);
+    const std::unique_ptr<Protocol> test = makeProtocol(protocol.kind);
     VirtualTestOptions& vo = a.options;
     vo.kind = protocol.kind;
     vo.labRate = labRate;
     vo.direction = protocol.direction == TwistDirection::None ? TwistDirection::Left : protocol.direction;
     vo.span_m = protocol.span_m;
     vo.setLabGrip(protocol.grip_m);
+    // The length the lab's formulas see (checks the grips, span or platens).
+    const double freeLength = test->freeLength(geometry.length_m, vo, preset.diameter_m);
+    {
+        const double radius = geometry.radius_m > 0 ? geometry.radius_m : std::sqrt(sectionFor(geometry)->area() / std::numbers::pi);
+        conditions.labStrainRate_per_s = labRate > 0 && radius > 0 ? test->strainRate(labRate, radius, freeLength) : 0.0;
+    }
+    a.model = buildDemModel(model, geometry, po, preset.massScale, s.threads, preset.inertiaScale, conditions);
     vo.endDisplacement =
         protocol.endDisplacement > 0 ? protocol.endDisplacement : VirtualTestOptions::defaultEndDisplacement(protocol.kind);
     vo.curvePoints = s.curvePoints;
     if (s.fixtures == "mesh") vo.meshFixtures = true;
     else if (!s.fixtures.empty() && s.fixtures != "analytic")
         throw Error("unknown fixtures '" + s.fixtures + "' (known: analytic, mesh)");
-    if (protocol.kind != TestKind::Bending) vo.checkClamps(geometry.length_m);
-    const double freeLength =
-        protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLengthFor(geometry.length_m);
-    a.period = firstNaturalPeriod(*a.model.world, a.model.info, protocol.kind, freeLength);
+    a.period = firstNaturalPeriod(*a.model.world, a.model.info, *test, freeLength);
     // The loading lasts loadingPeriods natural periods; the ramp takes at least
     // one of them, so the start excites the specimen no more than a slow lab
     // start does.
@@ -211,7 +209,7 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["energy_dissipated_J"] = e.externalWork - e.kinetic() - e.bondStrain - e.contactStrain;
     d["memory_bytes_per_particle"] = static_cast<double>(dm.world->memoryBytes()) / std::max(1, dm.info.particles);
     // The length the lab's formulas see: between the clamps (tension, torsion) or the span.
-    d[SimulationKey::GaugeLength_mm] = (protocol.kind == TestKind::Bending ? vo.span_m : geometry.length_m - 2.0 * vo.clampLengthFor(geometry.length_m)) * 1e3;
+    d[SimulationKey::GaugeLength_mm] = makeProtocol(protocol.kind)->freeLength(geometry.length_m, vo, rep.preset.diameter_m) * 1e3;
     // Stresses the intact bonds carry at the end: the scale on which bond
     // strengths act, so a calibration can choose strength ranges that break
     // bonds (the study's strengths never do, DESIGN.md).
@@ -252,7 +250,7 @@ std::string summaryJson(const DemRunReport& r, const SimulationProtocol& p, cons
     nlohmann::json j;
     j["solver"] = "petiolab-dem";
     j["test"] = toString(p.kind);
-    if (p.kind == TestKind::Torsion)
+    if (traitsOf(p.kind).angular)
         j["direction"] = toString(p.direction == TwistDirection::None ? TwistDirection::Left : p.direction);
     j["parameter_set"] = parameterSetName;
     j["preset"] = r.preset.name;
@@ -262,7 +260,7 @@ std::string summaryJson(const DemRunReport& r, const SimulationProtocol& p, cons
                      {"radius_kind", g.radiusKind.empty() ? "as given" : g.radiusKind},
                      {"section_polygon_vertices", g.sectionPolygon_m.size()},
                      {"section_area_mm2", r.info.sectionArea_m2 * 1e6}};
-    if (p.kind == TestKind::Bending) {
+    if (traitsOf(p.kind).spanned) {
         j["span_mm"] = p.span_m * 1e3;
         j["fixtures"] = r.meshFixtures ? "mesh" : "analytic";
     }

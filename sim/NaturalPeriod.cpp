@@ -4,10 +4,16 @@
 #include <numbers>
 
 #include "core/Error.h"
+#include "sim/protocols/ProtocolRegistry.h"
 
 namespace petiolab::sim {
 
 NaturalPeriodEstimate firstNaturalPeriod(const DemWorld& world, const SpecimenInfo& info, TestKind kind,
+                                         double freeLength_m) {
+    return firstNaturalPeriod(world, info, *makeProtocol(kind), freeLength_m);
+}
+
+NaturalPeriodEstimate firstNaturalPeriod(const DemWorld& world, const SpecimenInfo& info, const Protocol& protocol,
                                          double freeLength_m) {
     const Particles& p = world.particles();
     const double A = info.sectionArea_m2, L = info.length_m;
@@ -49,21 +55,15 @@ NaturalPeriodEstimate firstNaturalPeriod(const DemWorld& world, const SpecimenIn
         e.mode = "no bonds";
         return e;
     }
-    switch (kind) {
-        case TestKind::Tension:
-            e.period_s = 2.0 * freeLength_m * std::sqrt(mu / (e.youngs_Pa * A));
-            e.mode = "axial, fixed-fixed bar between the clamps";
-            break;
-        case TestKind::Torsion:
-            e.period_s = 2.0 * freeLength_m * std::sqrt(mu / (e.shear_Pa * A));  // c = sqrt(G / rho)
-            e.mode = "torsional, fixed-fixed shaft between the clamps";
-            break;
-        case TestKind::Bending:
-            e.period_s = 2.0 / std::numbers::pi * freeLength_m * freeLength_m *
-                         std::sqrt(mu / (e.youngs_Pa * std::max(I, 1e-30)));
-            e.mode = "first bending mode, simply supported span";
-            break;
-    }
+    SpecimenModuli m;
+    m.youngs_Pa = e.youngs_Pa;
+    m.shear_Pa = e.shear_Pa;
+    m.massPerLength_kg_per_m = mu;
+    m.area_m2 = A;
+    m.secondMoment_m4 = I;
+    const NaturalMode mode = protocol.firstMode(m, freeLength_m);
+    e.period_s = mode.period_s;
+    e.mode = mode.mode;
     return e;
 }
 

@@ -13,8 +13,8 @@
 // an upper bound of the relaxed moduli, so the period comes out short and the
 // loading errs on the slow side. Mass: the spheres' (mass scaling included);
 // the section's second moment from the spheres' positions.
-// Modes (L = free length between the clamps, S = bending span):
-//   tension  fixed-fixed bar,         T = 2 L sqrt(mu / (E A))
+// The mode is the protocol's (sim/protocols), L the free length, S the span:
+//   tension, compression  fixed-fixed bar,   T = 2 L sqrt(mu / (E A))
 //   torsion  fixed-fixed shaft,       T = 2 L sqrt(mu / (G A))   (shear wave speed sqrt(G / rho))
 //   bending  simply supported beam,   T = (2 / pi) S^2 sqrt(mu / (E I))
 #include <string>
@@ -22,6 +22,7 @@
 #include "core/TestRecord.h"
 #include "sim/DemWorld.h"
 #include "sim/SpecimenBuilder.h"
+#include "sim/protocols/Protocol.h"
 
 namespace petiolab::sim {
 
@@ -33,7 +34,9 @@ struct NaturalPeriodEstimate {
     std::string mode;            // which mode the period is of, in words
 };
 
-// `freeLength_m`: between the clamps (tension, torsion) or the span (bending).
+// `freeLength_m`: the protocol's (Protocol::freeLength).
+NaturalPeriodEstimate firstNaturalPeriod(const DemWorld& world, const SpecimenInfo& info, const Protocol& protocol,
+                                         double freeLength_m);
 NaturalPeriodEstimate firstNaturalPeriod(const DemWorld& world, const SpecimenInfo& info, TestKind kind,
                                          double freeLength_m);
 

@@ -1,15 +1,16 @@
 #pragma once
-// The three virtual tests of the lab, run on a bonded specimen in a DemWorld:
-//  tension  - both ends clamped (kinematic sphere groups), the upper clamp pulled along x;
-//  torsion  - both ends clamped, the upper clamp turned about the axis, left or right;
-//  bending  - two cylindrical supports under the specimen, a cylindrical indenter
-//             pressed down at mid-span (analytic walls).
+// A virtual test of the lab run on a bonded specimen in a DemWorld. What
+// differs between tests (fixtures, loading, measurement) is its Protocol
+// (sim/protocols: tension, torsion, three-point bending, compression); this
+// class runs any of them alike: the speed ramp, the curve, the features and
+// the quasi-static check.
 // Quasi-static control: the loading speed is the lab speed times `speedup`, and
 // the masses may be scaled; the run measures whether it stayed quasi-static
 // (QuasiStaticCheck.h) and warns when it did not.
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "sim/DemWorld.h"
 #include "sim/QuasiStaticCheck.h"
 #include "sim/SpecimenBuilder.h"
+#include "sim/protocols/ProtocolRegistry.h"
 
 namespace petiolab::sim {
 
@@ -28,7 +30,7 @@ struct VirtualTestOptions {
     double labRate = 0.0;  // m/s (tension, bending) or rad/s (torsion); 0 = the study's speed
     TwistDirection direction = TwistDirection::Left;
     double span_m = 0.050;
-    double endDisplacement = 0.0;  // m or rad; 0 = default (tension 3 mm, torsion 90 deg, bending 8 mm)
+    double endDisplacement = 0.0;  // m or rad; 0 = the study's (core/TestKindTraits)
     double speedup = 1000.0;       // simulated speed / lab speed
     double clampLength_m = 0.010;  // gripped length at each end (tension, torsion)
     // True: clampLength_m is the lab's grip, used as given; else at most a
@@ -85,18 +87,10 @@ struct VirtualTestOptions {
         return o.clampLengthFor(length_m);
     }
 
-    // The study's loading speed and extent in the lab's own units (DESIGN.md
-    // section 1): 0.05 mm/s, 360 °/min, 5 mm/s; to 3 mm, 90 °, 8 mm. The one
-    // place they are written: the SI defaults below, the CLI's and the
-    // Simulation page's defaults are all read from here.
-    struct LabValue {
-        double value;
-        const char* unit;  // a core/Units spelling
-    };
-    static LabValue studyLabSpeed(TestKind k);
-    static LabValue studyLabEnd(TestKind k);
-    static double defaultLabRate(TestKind k);  // studyLabSpeed in SI (m/s, rad/s)
-    static double defaultEndDisplacement(TestKind k);  // studyLabEnd in SI (m, rad)
+    // The study's loading speed and extent (core/TestKindTraits) in SI: m/s
+    // or rad/s, m or rad.
+    static double defaultLabRate(TestKind k);
+    static double defaultEndDisplacement(TestKind k);
 };
 
 struct VirtualTestResult {
@@ -124,20 +118,13 @@ public:
     long plannedSteps() const { return steps_; }
 
 private:
-    void setUpClamps();
-    void setUpBending();
-    double measure(double& partner) const;  // the curve's y and the other end's reaction
-    void setLoadingSpeed(double speed);     // of the moving clamp or the indenter (sim units)
-
     DemWorld& world_;
     SpecimenInfo info_;
     VirtualTestOptions o_;
+    std::unique_ptr<Protocol> protocol_;  // the fixtures, loading and measurement of o_.kind
     double simSpeed_ = 0.0;
     double rampTime_s_ = 0.0;
     long steps_ = 0;
-    int moving_ = -1, fixed_ = -1;        // clamp groups
-    int indenter_ = -1, support1_ = -1, support2_ = -1;  // walls
-    double sign_ = 1.0;
 };
 
 }  // namespace petiolab::sim

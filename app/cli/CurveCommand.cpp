@@ -18,6 +18,7 @@
 
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 #include "fitting/curves/CurveAnalysis.h"
 
 namespace petiolab::app {
@@ -116,12 +117,22 @@ void printForce(std::ostream& out, const nlohmann::json& j) {
 
 }  // namespace
 
+namespace {
+
+std::vector<std::string> kindNames() {
+    std::vector<std::string> names;
+    for (TestKind k : allTestKinds()) names.emplace_back(traitsOf(k).name);
+    return names;
+}
+
+}  // namespace
+
 void addCurveCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<CurveCliOptions>();
     auto* cmd = app.add_subcommand("curve", "Analyse one test curve: linear slope, peak, failure, full-curve model fits");
     cmd->add_option("file", o->file, "Curve CSV (header with units, e.g. 'Angle (°)', 'Torque [N·mm]')")
         ->required();
-    cmd->add_option("--kind", o->kind, "Test kind")->required()->check(CLI::IsMember({"torsion", "tension", "bending"}));
+    cmd->add_option("--kind", o->kind, "Test kind: " + testKindChoices())->required()->check(CLI::IsMember(kindNames()));
     cmd->add_flag("--json", o->json, "Print the features as JSON on stdout");
     cmd->add_option("--length-mm", o->lengthMm, "Specimen length L (mm), for G = L b / K (torsion)")
         ->check(checks::positive());
@@ -141,7 +152,7 @@ void addCurveCommand(CLI::App& app, CliContext& ctx) {
         const TestKind kind = parseTestKind(o->kind);
         if (o->windowFrom.has_value() != o->windowTo.has_value())
             throw UsageError("give both --window-from and --window-to, or neither");
-        if (kind != TestKind::Torsion && (o->lengthMm || o->kMm4))
+        if (!traitsOf(kind).angular && (o->lengthMm || o->kMm4))
             throw UsageError("--length-mm and --K-mm4 apply to torsion curves only");
         if (o->lengthMm.has_value() != o->kMm4.has_value())
             throw UsageError("the torsional modulus needs both --length-mm and --K-mm4");
@@ -154,7 +165,7 @@ void addCurveCommand(CLI::App& app, CliContext& ctx) {
         if (o->kMm4) opts.K_m4 = *o->kMm4 * 1e-12;
         opts.kLabel = o->kLabel;
         if (o->windowFrom) {
-            if (kind == TestKind::Torsion) {
+            if (traitsOf(kind).angular) {
                 opts.angleWindowFrom_rad = *o->windowFrom * std::numbers::pi / 180.0;
                 opts.angleWindowTo_rad = *o->windowTo * std::numbers::pi / 180.0;
             } else {
@@ -166,7 +177,7 @@ void addCurveCommand(CLI::App& app, CliContext& ctx) {
         ctx.feedback.setLabel(o->file.filename().string());
         const Curve curve = readCurveCsv(o->file, kind);
         nlohmann::json j;
-        if (kind == TestKind::Torsion)
+        if (traitsOf(kind).angular)
             j = fitting::analyseTorsion(curve, opts, ctx.feedback);
         else
             j = fitting::analyseForce(curve, kind, opts, ctx.feedback);
@@ -174,7 +185,7 @@ void addCurveCommand(CLI::App& app, CliContext& ctx) {
         if (o->json) {
             ctx.out << j.dump(2) << "\n";
         } else {
-            if (kind == TestKind::Torsion)
+            if (traitsOf(kind).angular)
                 printTorsion(ctx.out, j);
             else
                 printForce(ctx.out, j);

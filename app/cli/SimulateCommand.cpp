@@ -11,6 +11,7 @@
 #include "core/Error.h"
 #include "core/JsonReader.h"
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "app/workflow/simulation/LabSimulationRequest.h"
 #include "sim/DemRun.h"
 #include "sim/ModelParameters.h"
@@ -26,7 +27,7 @@ struct SimulateOptions {
     std::string preset;
     double radius_mm = 0.0;
     std::string sectionFile;
-    double length_mm = LabSimulationRequest::kDefaultLength_mm;
+    double length_mm = 0.0;  // 0: the test's own specimen (core/TestKindTraits)
     double resolution_mm = 0.0;
     double speed = 0.0;
     double span_mm = LabSimulationRequest::kDefaultSpan_mm;
@@ -75,9 +76,9 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
     q.length_mm = o.length_mm;
     q.span_mm = o.span_mm;
     q.grip_mm = o.grip_mm;
-    q.speed = o.speed;  // mm/s, or °/min for torsion: the request's default units
-    q.end = o.end;      // mm or °
-    q.direction = q.test == TestKind::Torsion ? parseTwistDirection(o.direction) : TwistDirection::None;
+    q.speed = o.speed;  // in the unit of the study's speed for the test (the request's default)
+    q.end = o.end;      // mm, or ° for torsion
+    q.direction = traitsOf(q.test).angular ? parseTwistDirection(o.direction) : TwistDirection::None;
 
     sim::DemRunSettings& s = q.settings;
     s.preset = o.quality;
@@ -123,12 +124,26 @@ void runSimulate(const SimulateOptions& o, CliContext& ctx) {
         if (f.find(".vtp") == std::string::npos) ctx.out << "  wrote " << f << "\n";
 }
 
-// "0.05 mm/s, 360 °/min, 5 mm/s" (tension, torsion, bending), from their one source.
+// "0.05 mm/s (tension), 360 °/min (torsion), ...": the study's speeds, from
+// their one source (core/TestKindTraits).
 std::string studySpeeds() {
     std::string text;
-    for (const TestKind k : {TestKind::Tension, TestKind::Torsion, TestKind::Bending}) {
-        const auto v = sim::VirtualTestOptions::studyLabSpeed(k);
-        text += (text.empty() ? "" : ", ") + significantDigits(v.value, 3) + " " + v.unit;
+    for (const TestKind k : allTestKinds()) {
+        const LabQuantity& v = traitsOf(k).studySpeed;
+        text += (text.empty() ? "" : ", ") + significantDigits(v.value, 3) + " " + v.unit + " (" + toString(k) + ")";
+    }
+    return text;
+}
+
+// "70 mm (tension), ..., 2 diameters (compression)".
+std::string defaultLengths() {
+    std::string text;
+    for (const TestKind k : allTestKinds()) {
+        const TestKindTraits& t = traitsOf(k);
+        text += (text.empty() ? "" : ", ") +
+                (t.defaultLengthInDiameters > 0 ? significantDigits(t.defaultLengthInDiameters, 3) + " section diameters"
+                                                : significantDigits(t.defaultLength_mm, 3) + " mm") +
+                " (" + toString(k) + ")";
     }
     return text;
 }
@@ -137,8 +152,8 @@ std::string studySpeeds() {
 
 void addSimulateCommand(CLI::App& app, CliContext& ctx) {
     auto o = std::make_shared<SimulateOptions>();
-    auto* cmd = app.add_subcommand("simulate", "Run a virtual tension, torsion or bending test with the DEM solver");
-    cmd->add_option("--test", o->test, "tension | torsion | bending")->required();
+    auto* cmd = app.add_subcommand("simulate", "Run a virtual " + testKindChoices() + " test with the DEM solver");
+    cmd->add_option("--test", o->test, testKindChoices())->required();
     cmd->add_option("--params", o->paramsFile, "Parameter set JSON {name, values, options}");
     cmd->add_option("--preset", o->preset, "Shipped parameter preset (resources/presets), e.g. study-calibrated");
     cmd->add_option("--radius-mm", o->radius_mm,
@@ -146,12 +161,11 @@ void addSimulateCommand(CLI::App& app, CliContext& ctx) {
                         significantDigits(LabSimulationRequest::kDefaultRadius_mm, 3) + ")")
         ->check(checks::positive());
     cmd->add_option("--section", o->sectionFile, "Section JSON {\"polygon_mm\": [[y, z], ...]} instead of a circle");
-    cmd->add_option("--length-mm", o->length_mm, "Specimen length (mm)")
-        ->check(checks::positive())
-        ->capture_default_str();
+    cmd->add_option("--length-mm", o->length_mm, "Specimen length (mm; default " + defaultLengths() + ")")
+        ->check(checks::positive());
     cmd->add_option("--resolution-mm", o->resolution_mm, "Particle diameter (mm; default from --quality)")
         ->check(checks::positive());
-    cmd->add_option("--speed", o->speed, "Lab loading speed: mm/s (tension, bending) or deg/min (torsion); "
+    cmd->add_option("--speed", o->speed, "Lab loading speed, in the unit of the study's speed for the test; "
                                          "default the study's " + studySpeeds())
         ->check(checks::positive());
     cmd->add_option("--span-mm", o->span_mm, "Bending span (mm)")->check(checks::positive())->capture_default_str();

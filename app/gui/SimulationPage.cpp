@@ -30,6 +30,7 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 #include "core/Units.h"
 #include "fitting/curves/CurveSimilarity.h"
 #include "imaging/SectionResult.h"
@@ -77,19 +78,11 @@ double peakOf(const Curve& c) {
     return p;
 }
 
-// The solver's lab axes of each test (sim/VirtualTest.cpp).
-struct LabAxes {
-    QString xLabel, yLabel;
-    const char* xUnit;
-    const char* yUnit;
-};
-LabAxes labAxes(TestKind k) {
-    switch (k) {
-        case TestKind::Torsion: return {QObject::tr("Angle (°)"), QObject::tr("Torque (N·mm)"), "°", "N·mm"};
-        case TestKind::Tension: return {QObject::tr("Displacement (mm)"), QObject::tr("Force (N)"), "mm", "N"};
-        case TestKind::Bending: return {QObject::tr("Deflection (mm)"), QObject::tr("Force (N)"), "mm", "N"};
-    }
-    return {"", "", "mm", "N"};
+// "Deflection (mm)": an axis of a test (core/TestKindTraits) for the plot.
+QString axisLabel(const Axis& a) {
+    QString q = QString::fromStdString(a.quantity);
+    if (!q.isEmpty()) q[0] = q[0].toUpper();
+    return QString("%1 (%2)").arg(q, QString::fromStdString(a.labUnit));
 }
 
 }  // namespace
@@ -111,7 +104,7 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
       grip_(spin(0, 500, 2, " mm")),
       end_(spin(0, 3600, 3, "")),
       ramp_(spin(-0.01, 0.95, 2, "")),
-      length_(spin(2, 1000, 2, " mm")),
+      length_(spin(0, 1000, 2, " mm")),
       specimen_(new QComboBox),
       radius_(spin(0.1, 20, 3, " mm")),
       quality_(new QComboBox),
@@ -147,7 +140,9 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     }
     if (presets_.empty()) presets_.push_back(sim::ModelParameters{}.toParameterSet("built-in defaults"));
     for (const auto& p : presets_) preset_->addItem(QString::fromStdString(p.name));
-    test_->addItems({tr("three-point bending"), tr("tension"), tr("torsion")});
+    // Every registered test; the item data is its name (parseTestKind).
+    for (const TestKind k : allTestKinds()) test_->addItem(tr(traitsOf(k).title), QString::fromUtf8(traitsOf(k).name));
+    test_->setCurrentIndex(test_->findData(QString::fromUtf8(traitsOf(TestKind::Bending).name)));
     direction_->addItems({tr("left-handed"), tr("right-handed")});
     specimen_->addItem(tr("circle of the radius below"));
     quality_->addItems({"coarse", "default", "fine"});
@@ -163,7 +158,9 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     ramp_->setSpecialValueText(tr("one natural period"));
     ramp_->setToolTip(tr("Fraction of the loading over which the clamp or indenter speeds up from rest (0 = jump start)"));
     // The defaults of `petiolab simulate`, from the one place they are written.
-    length_->setValue(LabSimulationRequest::kDefaultLength_mm);
+    // 0 stands for the test's own specimen, as `petiolab simulate` without --length-mm.
+    length_->setSpecialValueText(tr("the test's own (70 mm; compression two diameters)"));
+    length_->setValue(0.0);
     span_->setValue(LabSimulationRequest::kDefaultSpan_mm);
     grip_->setSpecialValueText(tr("a seventh of the length, at most 10 mm"));
     grip_->setToolTip(tr("Length held in each grip (tension, torsion): the free length is the rest"));
@@ -281,26 +278,25 @@ void SimulationPage::applyPreset(int index) {
 
 void SimulationPage::testKindChanged(int index) {
     // The study's speeds (DESIGN.md section 1) in the lab's units.
-    const TestKind k = index == 2 ? TestKind::Torsion : index == 1 ? TestKind::Tension : TestKind::Bending;
-    const bool torsion = k == TestKind::Torsion;
-    const auto speed = sim::VirtualTestOptions::studyLabSpeed(k);
-    const auto end = sim::VirtualTestOptions::studyLabEnd(k);
+    (void)index;
+    const TestKindTraits& k = traitsOf(kind());
+    const LabQuantity& speed = k.studySpeed;
+    const LabQuantity& end = k.studyEnd;
     speed_->setSuffix(QString(" ") + QString::fromUtf8(speed.unit));
     speed_->setValue(speed.value);
     end_->setSuffix(QString(" ") + QString::fromUtf8(end.unit));
     end_->setToolTip(tr("Stop after this displacement or angle; 0 = %1 %2").arg(end.value).arg(QString::fromUtf8(end.unit)));
-    direction_->setEnabled(torsion);
-    span_->setEnabled(k == TestKind::Bending);
-    grip_->setEnabled(k != TestKind::Bending);
-    const LabAxes a = labAxes(k);
-    plot_->xAxis->setLabel(a.xLabel);
-    plot_->yAxis->setLabel(a.yLabel);
+    direction_->setEnabled(k.angular);
+    span_->setEnabled(k.spanned);
+    grip_->setEnabled(k.gripped);
+    plot_->xAxis->setLabel(axisLabel(k.x));
+    plot_->yAxis->setLabel(axisLabel(k.y));
     refillMeasured();
 }
 
 TestKind SimulationPage::kind() const {
-    const int i = test_->currentIndex();
-    return i == 2 ? TestKind::Torsion : i == 1 ? TestKind::Tension : TestKind::Bending;
+    const QString name = test_->currentData().toString();
+    return name.isEmpty() ? TestKind::Bending : parseTestKind(name.toStdString());
 }
 
 LabSimulationRequest SimulationPage::request() const {
@@ -331,7 +327,7 @@ LabSimulationRequest SimulationPage::request() const {
     }
     q.direction = direction_->currentIndex() == 1 ? TwistDirection::Right : TwistDirection::Left;
     q.span_mm = span_->value();
-    if (q.test != TestKind::Bending) q.grip_mm = grip_->value();
+    if (traitsOf(q.test).gripped) q.grip_mm = grip_->value();
     // In the units the boxes show (the request's defaults: mm/s or °/min, mm or °).
     q.speed = speed_->value();
     q.end = end_->value();
@@ -388,9 +384,9 @@ int SimulationPage::run() {
     simGraph_->setName(tr("simulated (running)"));
     view_->clearFrame();
     similarity_->clear();
-    const LabAxes a = labAxes(in.protocol.kind);
-    plot_->xAxis->setLabel(a.xLabel);
-    plot_->yAxis->setLabel(a.yLabel);
+    const TestKindTraits& a = traitsOf(in.protocol.kind);
+    plot_->xAxis->setLabel(axisLabel(a.x));
+    plot_->yAxis->setLabel(axisLabel(a.y));
     drawMeasured();
 
     // The run `petiolab simulate` makes of the same request (runLabSimulation).
@@ -596,9 +592,9 @@ void SimulationPage::drawMeasured() {
         return;
     }
     // Shown in the solver's lab units so the two curves share the axes.
-    const LabAxes a = labAxes(t->kind);
-    const Unit ux = unitOf(a.xUnit), uy = unitOf(a.yUnit);
-    const Curve meas = t->kind == TestKind::Torsion ? magnitudes(t->curve) : t->curve;
+    const TestKindTraits& a = traitsOf(t->kind);
+    const Unit ux = unitOf(a.x.labUnit), uy = unitOf(a.y.labUnit);
+    const Curve meas = a.angular ? magnitudes(t->curve) : t->curve;
     QVector<double> x, y;
     for (std::size_t i = 0; i < meas.size(); ++i) {
         x << ux.fromSi(meas.x[i]);
@@ -624,7 +620,7 @@ void SimulationPage::drawMeasured() {
                     .arg(fitting::relativeErrorPercent(pm, ps), 0, 'f', 2)
                     .arg(uy.fromSi(pm), 0, 'g', 4)
                     .arg(uy.fromSi(ps), 0, 'g', 4)
-                    .arg(QString::fromUtf8(a.yUnit));
+                    .arg(QString::fromStdString(a.y.labUnit));
     } catch (const std::exception& e) {
         text += tr("; R_f: n/a (%1)").arg(QString::fromStdString(e.what()));
     }

@@ -10,6 +10,7 @@
 #include "core/AtomicFile.h"
 #include "core/CurveCsv.h"
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::app {
 
@@ -40,9 +41,9 @@ double toNumber(const std::string& s) {
 }
 
 TestKind kindOfLabel(const std::string& test) {
-    if (test == "torsion") return TestKind::Torsion;
-    if (test == "tension") return TestKind::Tension;
-    return TestKind::Bending;
+    for (TestKind k : allTestKinds())
+        if (test == traitsOf(k).name) return k;
+    return TestKind::Bending;  // a label of an older file: drawn as a force test
 }
 
 const Curve* firstCurveOf(const Study& study, TestKind kind) {

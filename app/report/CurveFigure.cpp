@@ -6,6 +6,7 @@
 #include <qcustomplot.h>
 
 #include "app/report/ReportTable.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::app {
 
@@ -44,8 +45,8 @@ CurveFigureItems drawCurveFigure(QCustomPlot& plot, const Curve& curve, const Te
         items.window->setLayer("background");
     }
     if (n.slope && n.intercept && n.windowFrom && n.windowTo) {
-        // slope is per rad for torsion while x is in °, hence the conversion.
-        const double perX = *n.slope / (n.kind == TestKind::Torsion ? 180.0 / M_PI : 1.0);
+        // An angular test's slope is per rad while x is in °, hence the conversion.
+        const double perX = *n.slope / (traitsOf(n.kind).angular ? 180.0 / M_PI : 1.0);
         const double x0 = *n.windowFrom, x1 = *n.windowTo;
         items.fit = plot.addGraph();
         items.fit->setData(QVector<double>{x0, x1}, QVector<double>{*n.intercept + perX * x0, *n.intercept + perX * x1});

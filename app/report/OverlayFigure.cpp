@@ -6,6 +6,7 @@
 
 #include "app/report/FigureLayout.h"
 #include "app/report/TestNumbers.h"
+#include "core/Error.h"
 
 namespace petiolab::app {
 
@@ -28,9 +29,11 @@ QCPGraph* addCurve(QCustomPlot& plot, const Curve& c, const DisplayUnits& u, con
 
 OverlayItems drawOverlayFigure(QCustomPlot& plot, const CalibrationOverlay& o) {
     resetFigureLayout(plot, o.test + " (" + o.role + "): measured vs simulated at the calibrated optimum");
-    TestKind kind = TestKind::Bending;
-    if (o.test == "torsion") kind = TestKind::Torsion;
-    else if (o.test == "tension") kind = TestKind::Tension;
+    TestKind kind = TestKind::Bending;  // a label of an older file: drawn as a force test
+    try {
+        kind = parseTestKind(o.test);
+    } catch (const Error&) {
+    }
     const DisplayUnits u = displayUnits(kind);
     OverlayItems items;
     if (!o.measured.empty())

@@ -2,15 +2,24 @@
 
 #include <cmath>
 
+#include "core/TestKindTraits.h"
+#include "core/Units.h"
+
 namespace petiolab::app {
 
 DisplayUnits displayUnits(TestKind kind) {
-    // Built once: assigning the literals field by field trips GCC 12's
-    // -Wstringop-overflow false positive at -O3.
-    static const DisplayUnits torsion{"angle (°)", "|torque| (N·mm)", "N·mm/rad", "N·mm", "°", 180.0 / M_PI, 1e3};
-    static const DisplayUnits tension{"displacement (mm)", "|force| (N)", "N/mm", "N", "mm", 1e3, 1.0};
-    static const DisplayUnits bending{"deflection (mm)", "|force| (N)", "N/mm", "N", "mm", 1e3, 1.0};
-    return kind == TestKind::Torsion ? torsion : kind == TestKind::Bending ? bending : tension;
+    // The axes of core/TestKindTraits: "deflection (mm)", "|force| (N)"; an
+    // angular test's slope per rad, a force test's per mm.
+    const TestKindTraits& t = traitsOf(kind);
+    DisplayUnits u;
+    u.xLabel = t.x.quantity + " (" + t.x.labUnit + ")";
+    u.yLabel = "|" + t.y.quantity + "| (" + t.y.labUnit + ")";
+    u.peakUnit = t.y.labUnit;
+    u.xUnit = t.x.labUnit;
+    u.slopeUnit = t.angular ? t.y.labUnit + "/rad" : t.y.labUnit + "/" + t.x.labUnit;
+    u.xFactor = 1.0 / parseUnit(t.x.labUnit).toSi(1.0);
+    u.yFactor = 1.0 / parseUnit(t.y.labUnit).toSi(1.0);
+    return u;
 }
 
 TestNumbers testNumbers(const TestAnalysis& t) {
@@ -27,7 +36,7 @@ TestNumbers testNumbers(const TestAnalysis& t) {
     if (c != nullptr) {
         // Slope per rad (torsion) or per mm (force): y factor over the x factor
         // of the slope's own unit (rad stays rad, m becomes mm).
-        const double slopeFactor = t.kind == TestKind::Torsion ? 1e3 : 1e-3;
+        const double slopeFactor = traitsOf(t.kind).angular ? 1e3 : 1e-3;
         n.slope = c->linear.fit.slope * slopeFactor;
         n.slopeSe = c->linear.fit.slopeSe * slopeFactor;
         n.r2 = c->linear.fit.r2;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::app {
 
@@ -27,7 +28,7 @@ WindowOverrideMap readWindowOverrides(const Study& study) {
     for (const auto& [id, w] : j.items()) {
         const TestRecord* t = findTest(study, id);
         if (t == nullptr) throw Error(where + "." + id + " names no test of the study");
-        const bool torsion = t->kind == TestKind::Torsion;
+        const bool torsion = traitsOf(t->kind).angular;
         const char* fromKey = torsion ? "from_deg" : "from_mm";
         const char* toKey = torsion ? "to_deg" : "to_mm";
         if (!w.is_object() || !w.contains(fromKey) || !w.contains(toKey) || !w[fromKey].is_number() ||
@@ -48,7 +49,7 @@ void writeWindowOverrides(Study& study, const WindowOverrideMap& overrides) {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& [id, w] : overrides) {
         const TestRecord* t = findTest(study, id);
-        const bool torsion = t == nullptr || t->kind == TestKind::Torsion;
+        const bool torsion = t == nullptr || traitsOf(t->kind).angular;
         const double k = torsion ? 1.0 / kRadPerDeg : 1e3;
         j[id] = torsion ? nlohmann::json{{"from_deg", w.first * k}, {"to_deg", w.second * k}}
                         : nlohmann::json{{"from_mm", w.first * k}, {"to_mm", w.second * k}};

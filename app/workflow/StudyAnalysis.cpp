@@ -9,6 +9,7 @@
 #include "core/Error.h"
 #include "core/SectionRecord.h"
 #include "core/StudyIO.h"
+#include "core/TestKindTraits.h"
 #include "imaging/SectionAnalyzer.h"
 #include "fitting/curves/TorsionalModulus.h"
 #include "fitting/stats/GroupStatistics.h"
@@ -84,7 +85,7 @@ TestAnalysis analyseOne(const Study& study, const TestRecord& test, const StudyA
     }
     fitting::CurveAnalysisOptions curveOptions = options.curve;
     if (auto it = options.windowOverrides.find(test.id); it != options.windowOverrides.end()) {
-        if (test.kind == TestKind::Torsion) {
+        if (traitsOf(test.kind).angular) {
             curveOptions.angleWindowFrom_rad = it->second.first;
             curveOptions.angleWindowTo_rad = it->second.second;
         } else {
@@ -93,7 +94,7 @@ TestAnalysis analyseOne(const Study& study, const TestRecord& test, const StudyA
         }
     }
     try {
-        if (test.kind == TestKind::Torsion) {
+        if (traitsOf(test.kind).angular) {
             auto [K, source] = torsionConstantFor(study, test.specimenId, options, sections);
             a.K_m4 = K;
             a.kSource = source;
@@ -240,7 +241,8 @@ StudyAnalysisResult analyseStudy(const Study& study, const StudyAnalysisOptions&
     addGroups(r, "G_MPa", TestKind::Torsion, true, G);
     addGroups(r, "peak_torque_Nmm", TestKind::Torsion, true, peakTorque);
     addGroups(r, "slope_Nmm_per_rad", TestKind::Torsion, true, slope);
-    for (TestKind k : {TestKind::Tension, TestKind::Bending}) {
+    for (TestKind k : allTestKinds()) {
+        if (traitsOf(k).angular) continue;
         addGroups(r, "peak_force_N", k, false, peakForce);
         addGroups(r, "stiffness_N_per_mm", k, false, stiffness);
     }

@@ -7,6 +7,7 @@
 #include "core/Excerpt.h"
 #include "core/SignificantDigits.h"
 #include "core/StudyIO.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::app {
 
@@ -41,7 +42,7 @@ StudyCheckReport checkStudy(const fs::path& folder) {
     std::set<std::string> testedSpecimens;
     int clampedWithoutGrip = 0;
     for (const auto& t : study.tests) {
-        if ((t.kind == TestKind::Tension || t.kind == TestKind::Torsion) && !t.grip_m) ++clampedWithoutGrip;
+        if (traitsOf(t.kind).gripped && !t.grip_m) ++clampedWithoutGrip;
         testedSpecimens.insert(t.specimenId);
         const Specimen* sp = study.findSpecimen(t.specimenId);
         if (t.curveFile.empty()) {
@@ -54,11 +55,11 @@ StudyCheckReport checkStudy(const fs::path& folder) {
                 error(t.id, e.what());
             }
         }
-        if (t.kind == TestKind::Torsion && sp != nullptr) {
+        if (traitsOf(t.kind).angular && sp != nullptr) {
             if (!sp->length_m) error(t.id, "torsion test of specimen '" + excerpt(sp->id) + "' without length_mm: no modulus can be computed");
             if (sp->direction == TwistDirection::None) warn(t.id, "torsion test without direction (left/right)");
         }
-        if (t.kind == TestKind::Bending && !t.span_m) warn(t.id, "bending test without span_mm");
+        if (traitsOf(t.kind).spanned && !t.span_m) warn(t.id, "bending test without span_mm");
         if (t.grip_m && sp != nullptr && sp->length_m && 2.0 * *t.grip_m >= *sp->length_m)
             error(t.id, "grip_mm " + significantDigits(*t.grip_m * 1e3) + " at each end leaves no free length on the " +
                             significantDigits(*sp->length_m * 1e3) + " mm specimen '" + excerpt(sp->id) + "'");

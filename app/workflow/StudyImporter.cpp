@@ -10,6 +10,7 @@
 #include "core/Error.h"
 #include "core/Excerpt.h"
 #include "core/StudyIO.h"
+#include "core/TestKindTraits.h"
 #include "core/TextTable.h"
 #include "core/Units.h"
 
@@ -149,7 +150,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
             if (unitText.empty()) row.fail("speed_unit", "speed given without speed_unit (e.g. mm/s, °/min)");
             const auto unit = tryParseUnit(unitText);
             if (!unit) row.fail("speed_unit", "unknown unit '" + excerpt(unitText) + "'");
-            const Dimension expected = test.kind == TestKind::Torsion ? Dimension::AngularVelocity : Dimension::Velocity;
+            const Dimension expected = traitsOf(test.kind).angular ? Dimension::AngularVelocity : Dimension::Velocity;
             if (unit->dimension != expected)
                 row.fail("speed_unit", "'" + excerpt(unitText) + "' is not a unit of " + dimensionName(expected) + " for a " +
                                            toString(test.kind) + " test");
@@ -186,7 +187,7 @@ StudyImportResult importStudyTable(const StudyImportOptions& options) {
         }
         // A torsion test without the specimen length gives no modulus; the
         // import used to accept it and leave `study check` to find the errors.
-        if (test.kind == TestKind::Torsion && !study.specimens[specimenIndex[sp.id]].length_m && !sp.length_m) {
+        if (traitsOf(test.kind).angular && !study.specimens[specimenIndex[sp.id]].length_m && !sp.length_m) {
             if (!table.column("length_mm"))
                 throw Error("missing column 'length_mm': torsion tests need the specimen length (mm) for the "
                             "modulus G = L b / K (nothing was imported)",

@@ -41,10 +41,15 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     // Moduli through beam and shaft theory.
     std::optional<double> Et, Eb, G;
     double rt = 0, rb = 0;
-    if (tension && tension->slope) {
-        const auto& g = tension->geometry;
-        Et = *tension->slope * g.freeLength_m / g.area_m2;
-        rt = tension->relativeError;
+    // Compression measures the same E as tension (F = E A delta / L): used when
+    // the study has no tension slope.
+    const MeasuredMechanics* compression = find(p.tests, TestKind::Compression);
+    const MeasuredMechanics* axial = tension && tension->slope ? tension : compression;
+    const char* axialName = axial == tension ? "tension" : "compression";
+    if (axial && axial->slope) {
+        const auto& g = axial->geometry;
+        Et = *axial->slope * g.freeLength_m / g.area_m2;
+        rt = axial->relativeError;
     }
     if (bending && bending->slope) {
         const auto& g = bending->geometry;
@@ -57,10 +62,10 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     }
     if (Et && Eb) {
         s.youngs_Pa = combine(*Et, rt, *Eb, rb);
-        s.sources["E"] = "tension (" + significantDigits(*Et * 1e-6) + " MPa) and bending (" + significantDigits(*Eb * 1e-6) + " MPa)";
+        s.sources["E"] = std::string(axialName) + " (" + significantDigits(*Et * 1e-6) + " MPa) and bending (" + significantDigits(*Eb * 1e-6) + " MPa)";
     } else if (Et || Eb) {
         s.youngs_Pa = Et ? *Et : *Eb;
-        s.sources["E"] = Et ? "tension" : "bending";
+        s.sources["E"] = Et ? axialName : "bending";
     }
     if (G) {
         s.shear_Pa = *G;

@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "fitting/curves/CurveAnalysis.h"
 
 namespace petiolab::fitting {
@@ -57,7 +58,7 @@ bool addLabFeatures(SimulationResult& result, const SimulationRequest& request, 
     o.fitModels = false;  // only the features are compared; the model fits cost time
     auto& f = result.features;
     try {
-        if (request.protocol.kind == TestKind::Torsion) {
+        if (traitsOf(request.protocol.kind).angular) {
             const TorsionFeatures t = analyseTorsion(c, o);
             if (analysed) *analysed = t.curve;
             for (const auto& [name, value] : labFeatureValues(t)) f[name] = value;

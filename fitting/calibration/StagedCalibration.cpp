@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::fitting {
 
@@ -42,7 +43,7 @@ void probeStrengths(RunPool& pool, const StagedCalibrationParams& params, Parame
         const CalibrationTarget* t = nullptr;
         for (const auto& p : peaks)
             if (p.test == tests[i]) t = &p;
-        const bool torsion = t->request.protocol.kind == TestKind::Torsion;
+        const bool torsion = traitsOf(t->request.protocol.kind).angular;
         const std::string& name = torsion ? params.shearStrength : params.normalStrength;
         const auto stress = r.diagnostics.find(torsion ? SimulationKey::BondShearStressMax_Pa
                                                        : SimulationKey::BondNormalStressMax_Pa);

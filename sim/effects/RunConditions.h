@@ -15,11 +15,12 @@ struct RunConditions {
     double moisturePct = -1.0;
 };
 
-// The lab's strain rate of a test: tension rate / free length; torsion the
+// The lab's strain rate of a test, as its protocol defines it
+// (sim/protocols): tension and compression rate / free length; torsion the
 // surface shear strain rate, angular rate x r / free length; three-point
-// bending the outer fibre's, 12 r x deflection rate / span^2 (eps = 6 d delta /
-// L^2 with depth d = 2 r). `radius_m` the (equal-area) radius, `length_m` the
-// free length or the span.
+// bending the outer fibre's, 12 r x deflection rate / span^2. `radius_m` the
+// (equal-area) radius, `length_m` the free length or the span; 0 when any is
+// unknown.
 double labStrainRate(TestKind kind, double labRate, double radius_m, double length_m);
 
 }  // namespace petiolab::sim

@@ -90,14 +90,14 @@ TEST(StudyImport, BadCellNamesLineAndColumn) {
     writeFileAtomically(d / "specimens.csv",
                         "id,part,test,speed,speed_unit,curve_file,length_mm\n"
                         "P1,tip,torsion,360,°/min,raw/t1.csv,70\n"
-                        "P2,tip,compression,1,mm/s,raw/b1.csv,70\n");
+                        "P2,tip,shear-box,1,mm/s,raw/b1.csv,70\n");
     try {
         importStudyTable({d / "specimens.csv", d / "study", "", false});
         FAIL();
     } catch (const Error& e) {
         EXPECT_EQ(e.where().line, 3);
         EXPECT_EQ(e.where().column, 3);
-        EXPECT_NE(std::string(e.what()).find("compression"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("shear-box"), std::string::npos);
     }
     EXPECT_FALSE(fs::exists(d / "study" / "study.json"));
     writeFileAtomically(d / "specimens2.csv", "id,test,speed,speed_unit,curve_file\nP1,torsion,5,mm/s,raw/t1.csv\n");

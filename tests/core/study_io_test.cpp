@@ -133,7 +133,7 @@ TEST(StudyIO, SemanticErrorsNameTheJsonPath) {
     const nlohmann::json k = nlohmann::json::parse(R"({"schema_version":1,"specimens":[{"id":"A","length_mm":"70"}]})");
     EXPECT_THROW(studyFromJson(k, "study.json"), Error);
     const nlohmann::json kind = nlohmann::json::parse(R"({"schema_version":1,"specimens":[{"id":"A"}],
-        "tests":[{"id":"t","specimen":"A","kind":"compression"}]})");
+        "tests":[{"id":"t","specimen":"A","kind":"shear-box"}]})");
     try {
         studyFromJson(kind, "study.json");
         FAIL();

@@ -68,7 +68,7 @@ std::unique_ptr<MainWindow> makeWindow() {
 // The small bending run of these tests: 20 mm specimen, radius 2 mm, span
 // 14 mm, 1 mm deflection at the study's 5 mm/s, coarse resolution, seed 1.
 void smallBending(SimulationPage& p, int presetIndex = 0) {
-    p.testCombo()->setCurrentIndex(0);
+    p.testCombo()->setCurrentIndex(p.testCombo()->findData("bending"));
     p.presetCombo()->setCurrentIndex(presetIndex);
     p.lengthSpin()->setValue(20.0);
     p.radiusSpin()->setValue(2.0);
@@ -289,7 +289,7 @@ private slots:
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
         smallBending(page);
-        page.testCombo()->setCurrentIndex(2);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("torsion"));
         QCOMPARE(page.speedSpin()->value(), 360.0);
         QVERIFY(page.speedSpin()->suffix().contains("°/min"));
         page.endSpin()->setValue(10.0);
@@ -346,7 +346,7 @@ private slots:
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
         smallBending(page);
-        page.testCombo()->setCurrentIndex(2);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("torsion"));
         page.endSpin()->setValue(10.0);  // the speed box holds the study's 360 °/min
         const auto combos = page.findChildren<QComboBox*>();
         for (QComboBox* c : combos)
@@ -376,11 +376,45 @@ private slots:
         QCOMPARE(cliSummary["direction"].get<std::string>(), std::string("right"));
     }
 
+    void compressionRunsOnThePageAsFromTheCli() {
+        // Compression is a registered protocol like the others: the page offers
+        // it, leaves the length to the test (L/D = 2, 8 mm on a 2 mm radius),
+        // shows its axes and gets the CLI's numbers, Poisson's ratio included.
+        QProcess cli;
+        cli.setProcessChannelMode(QProcess::SeparateChannels);
+        cli.start(QString(PETIOLAB_BINARY_DIR) + "/bin/petiolab",
+                  {"simulate", "--test", "compression", "--preset", "study-calibrated", "--radius-mm", "2", "--end",
+                   "0.2", "--quality", "coarse", "--seed", "1", "--threads", "1", "--json"});
+        QVERIFY(cli.waitForFinished(900000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        const nlohmann::json cliJson = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+
+        auto w = makeWindow();
+        SimulationPage& page = *w->simulationPage();
+        smallBending(page);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("compression"));
+        QVERIFY(!page.spanSpin()->isEnabled() && !page.gripSpin()->isEnabled());
+        QCOMPARE(page.speedSpin()->suffix(), QString(" mm/min"));
+        QCOMPARE(page.speedSpin()->value(), 3.0);  // the study's 3 mm/min
+        page.lengthSpin()->setValue(0.0);          // the test's own length
+        page.endSpin()->setValue(0.2);
+        QCOMPARE(page.inputs().geometry.length_m, 8e-3);
+        QCOMPARE(page.curvePlot()->xAxis->label(), QString("Displacement (mm)"));
+        QVERIFY(page.run() != 0);
+        QVERIFY(waitForRun(page, 900000));
+        const SimulationPage::FinishedRun* r = page.result();
+        QVERIFY2(r != nullptr, qPrintable(page.statusLabel()->text()));
+        QVERIFY(r->report.test.features.count("poisson_ratio"));
+        QVERIFY(cliJson.at("features") == nlohmann::json(r->report.test.features));
+        QVERIFY(cliJson.at("lab_analysis_features") == nlohmann::json(r->lab.features));
+        QCOMPARE(cliJson.at("test").get<std::string>(), std::string("compression"));
+    }
+
     void cancelIsCleanAndANewRunWorks() {
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
         // A run long enough to be caught midway: 70 mm at the default resolution, 8 mm.
-        page.testCombo()->setCurrentIndex(0);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("bending"));
         page.lengthSpin()->setValue(70.0);
         page.radiusSpin()->setValue(2.5);
         page.spanSpin()->setValue(50.0);
@@ -464,7 +498,7 @@ private slots:
         // default (0) the run keeps the convention; 15 mm grips leave nothing free.
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
-        page.testCombo()->setCurrentIndex(1);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("tension"));
         page.lengthSpin()->setValue(30.0);
         QVERIFY(page.gripSpin()->isEnabled());
         QCOMPARE(page.inputs().protocol.grip_m, 0.0);
@@ -477,7 +511,7 @@ private slots:
         } catch (const Error& e) {
             QVERIFY2(std::string(e.what()).find("grips (15 mm at each end)") != std::string::npos, e.what());
         }
-        page.testCombo()->setCurrentIndex(0);  // bending: no grips
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("bending"));  // bending: no grips
         page.spanSpin()->setValue(20.0);
         QVERIFY(!page.gripSpin()->isEnabled());
         QCOMPARE(page.inputs().protocol.grip_m, 0.0);
@@ -540,7 +574,7 @@ private slots:
         QVERIFY(QString::fromStdString(in.geometry.radiusKind).contains("half-annulus"));
         // And a run on it: a short coarse tension of the U section, the same
         // as runDemTest given that polygon directly.
-        page.testCombo()->setCurrentIndex(1);
+        page.testCombo()->setCurrentIndex(page.testCombo()->findData("tension"));
         page.lengthSpin()->setValue(20.0);
         page.endSpin()->setValue(0.2);
         page.qualityCombo()->setCurrentText("coarse");

@@ -9,6 +9,7 @@
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "sim/VirtualTest.h"
 
 namespace petiolab::app {
@@ -36,7 +37,7 @@ json targetJson(const fitting::CalibrationTarget& t, const std::string& role) {
               {"model_radius_mm", t.request.specimen.radius_m * 1e3},
               {"radius_kind", t.request.specimen.radiusKind}};
     const double end = t.request.protocol.endDisplacement;
-    if (t.request.protocol.kind == TestKind::Torsion) j["extent_deg"] = end * 180.0 / 3.141592653589793;
+    if (traitsOf(t.request.protocol.kind).angular) j["extent_deg"] = end * 180.0 / 3.141592653589793;
     else j["extent_mm"] = end * 1e3;
     // The factor a run may go on by while its curve still peaks at its end.
     j["extend_until_peak_factor"] = t.request.protocol.extendUntilPeak;
@@ -69,7 +70,7 @@ std::string calibrationSummary(const Study& study, const CalibrationWorkflowOpti
         s << "  " << kind << ": circle of radius " << fmt(sec.radius_m * 1e3, 3) << " mm, " << sec.source;
         // Tension and torsion: what the clamps hold sets the free length.
         for (const auto& t : r.main.targets) {
-            if (t.test != kind || t.request.protocol.kind == TestKind::Bending) continue;
+            if (t.test != kind || !traitsOf(t.request.protocol.kind).gripped) continue;
             const double clamp = sim::VirtualTestOptions::clampLengthFor(t.request.specimen.length_m, t.request.protocol.grip_m);
             s << "; clamped " << fmt(clamp * 1e3, 3) << " mm at each end"
               << (t.request.protocol.grip_m > 0 ? " (the study's grip_mm)" : " (no grip_mm in the study: a seventh of the length, at most 10 mm)");

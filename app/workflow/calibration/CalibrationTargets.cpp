@@ -9,6 +9,7 @@
 #include "core/Error.h"
 #include "core/SectionRecord.h"
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "fitting/calibration/LabFeatureSimulator.h"
 #include "sim/VirtualTest.h"
 
@@ -124,10 +125,24 @@ bool peaksBeforeItsEnd(const TestAnalysis& t) {
 
 }  // namespace
 
-std::string slopeFeature(TestKind kind) { return kind == TestKind::Torsion ? "slope_Nmm_per_rad" : "slope_N_per_mm"; }
-std::string peakFeature(TestKind kind) { return kind == TestKind::Torsion ? "peak_torque_Nmm" : "peak_force_N"; }
+const std::vector<TestKind>& calibratedKinds() {
+    // Tension, bending, torsion as before compression existed, so the tables
+    // of earlier calibrations keep their order; then every other kind.
+    static const std::vector<TestKind> kinds = [] {
+        std::vector<TestKind> v{TestKind::Tension, TestKind::Bending, TestKind::Torsion};
+        for (TestKind k : allTestKinds())
+            if (std::find(v.begin(), v.end(), k) == v.end()) v.push_back(k);
+        return v;
+    }();
+    return kinds;
+}
+
+// The lab analysis' feature names (fitting::labFeatureValues): torque and
+// angle for an angular test, force and displacement for the others.
+std::string slopeFeature(TestKind kind) { return traitsOf(kind).angular ? "slope_Nmm_per_rad" : "slope_N_per_mm"; }
+std::string peakFeature(TestKind kind) { return traitsOf(kind).angular ? "peak_torque_Nmm" : "peak_force_N"; }
 std::string peakPositionFeature(TestKind kind) {
-    return kind == TestKind::Torsion ? "angle_at_peak_deg" : "displacement_at_peak_mm";
+    return traitsOf(kind).angular ? "angle_at_peak_deg" : "displacement_at_peak_mm";
 }
 
 std::optional<double> labFeature(const TestAnalysis& t, const std::string& feature) {
@@ -182,7 +197,7 @@ ModelSection modelSection(const Study& study, const StudyAnalysisResult& a, Test
 
 std::vector<std::string> defaultTargetSpecs(const StudyAnalysisResult& a, const TargetOptions& o) {
     std::vector<std::string> specs;
-    for (TestKind kind : {TestKind::Tension, TestKind::Bending, TestKind::Torsion}) {
+    for (TestKind kind : calibratedKinds()) {
         const auto tests = testsOfKind(a, kind, o);
         if (tests.empty()) continue;
         const std::string k = toString(kind);
@@ -273,9 +288,9 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
         q.specimen.radiusKind = section.source;
         if (!lengths.empty()) q.specimen.length_m = meanOf(lengths);
         if (!spans.empty()) q.protocol.span_m = meanOf(spans);
-        if (!grips.empty() && kind != TestKind::Bending) q.protocol.grip_m = meanOf(grips);
+        if (!grips.empty() && traitsOf(kind).gripped) q.protocol.grip_m = meanOf(grips);
         if (!rates.empty()) q.protocol.rateSi = meanOf(rates);
-        if (kind == TestKind::Torsion) q.protocol.direction = right > left ? TwistDirection::Right : TwistDirection::Left;
+        if (traitsOf(kind).angular) q.protocol.direction = right > left ? TwistDirection::Right : TwistDirection::Left;
         out.push_back(std::move(t));
     }
     // Normalised to a mean weight of 1 (only ratios matter; readable in the table).
@@ -292,19 +307,20 @@ std::vector<CalibrationTarget> measuredTargets(const Study& study, const StudyAn
 
 std::vector<fitting::MeasuredMechanics> measuredMechanics(const std::vector<CalibrationTarget>& targets) {
     std::vector<fitting::MeasuredMechanics> out;
-    for (TestKind kind : {TestKind::Tension, TestKind::Bending, TestKind::Torsion}) {
+    for (TestKind kind : calibratedKinds()) {
+        const TestKindTraits& traits = traitsOf(kind);
         fitting::MeasuredMechanics m;
         m.kind = kind;
         const CalibrationTarget* any = nullptr;
         for (const auto& t : targets) {
             if (t.request.protocol.kind != kind) continue;
             any = &t;
-            const double toSi = kind == TestKind::Torsion ? 1e-3 : 1e3;  // N mm/rad -> N m/rad; N/mm -> N/m
+            const double toSi = traits.angular ? 1e-3 : 1e3;  // N mm/rad -> N m/rad; N/mm -> N/m
             if (t.feature == slopeFeature(kind) || t.feature == "stiffness_N_per_mm") {
                 m.slope = t.measured * toSi;
                 m.relativeError = t.relativeStandardError;
             }
-            if (t.feature == peakFeature(kind)) m.peak = t.measured * (kind == TestKind::Torsion ? 1e-3 : 1.0);
+            if (t.feature == peakFeature(kind)) m.peak = t.measured * (traits.angular ? 1e-3 : 1.0);
         }
         if (!any) continue;
         const double r = any->request.specimen.radius_m, L = any->request.specimen.length_m;
@@ -312,11 +328,13 @@ std::vector<fitting::MeasuredMechanics> measuredMechanics(const std::vector<Cali
         m.geometry.secondMoment_m4 = kPi * std::pow(r, 4) / 4.0;
         m.geometry.polarMoment_m4 = kPi * std::pow(r, 4) / 2.0;
         m.geometry.outerDistance_m = r;
-        // The free length the virtual test will have: between the lab's grips,
-        // or by sim's clamp rule where the study records none.
+        // The free length the virtual test will have: the span, between the
+        // lab's grips (by sim's clamp rule where the study records none), or
+        // the specimen's length between platens.
         m.geometry.freeLength_m =
-            kind == TestKind::Bending ? any->request.protocol.span_m
-                                      : L - 2.0 * sim::VirtualTestOptions::clampLengthFor(L, any->request.protocol.grip_m);
+            traits.spanned   ? any->request.protocol.span_m
+            : traits.gripped ? L - 2.0 * sim::VirtualTestOptions::clampLengthFor(L, any->request.protocol.grip_m)
+                             : L;
         out.push_back(m);
     }
     return out;
@@ -333,7 +351,7 @@ CalibrationTarget candidateTarget(const Study& study, const StudyAnalysisResult&
     q.protocol.rateSi = sim::VirtualTestOptions::defaultLabRate(kind);
     // The section of every specimen the study has; lengths as its specimens'.
     std::vector<double> radii;
-    for (TestKind k : {TestKind::Tension, TestKind::Bending, TestKind::Torsion})
+    for (TestKind k : calibratedKinds())
         if (!testsOfKind(analysis, k, options).empty()) radii.push_back(modelSection(study, analysis, k, options).radius_m);
     q.specimen.radius_m = radii.empty() ? kDefaultRadius_m : meanOf(radii);
     q.specimen.radiusKind = "the study's sections (a test the study does not have)";

@@ -71,6 +71,10 @@ fitting::CalibrationTarget candidateTarget(const Study& study, const StudyAnalys
 // target (fitting::labFeatureValues); G_MPa with the K the analysis chose.
 std::optional<double> labFeature(const TestAnalysis& t, const std::string& feature);
 
+// The kinds a calibration compares, in the order its targets are listed
+// (the order of calibration.json's tables): every kind of test.
+const std::vector<TestKind>& calibratedKinds();
+
 // The slope and peak feature names of a kind, and its abscissa at the peak.
 std::string slopeFeature(TestKind kind);
 std::string peakFeature(TestKind kind);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 #include "fitting/calibration/LabFeaturePool.h"
 #include "sim/DemModel.h"
 
@@ -232,7 +233,7 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
         mp.unitRadius_m = rRef;
         // The surface strain at the end of the lab's linear bending range.
         for (const auto& t : targets)
-            if (t.request.protocol.kind == TestKind::Bending && t.linearEnd > 0 && t.request.protocol.span_m > 0)
+            if (traitsOf(t.request.protocol.kind).spanned && t.linearEnd > 0 && t.request.protocol.span_m > 0)
                 mp.bendingStrain = 12.0 * t.request.specimen.radius_m * t.linearEnd / std::pow(t.request.protocol.span_m, 2);
         r.map = fitting::measureEffectiveProperties(pool, c.names, mp, fb);
         c.map = &r.map;
@@ -255,7 +256,7 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
             ip.held.push_back(c.names.radiusScale);
         ip.targets = r.main.targets;
         const auto kinds = kindsOf(targets);
-        for (TestKind k : {TestKind::Tension, TestKind::Bending, TestKind::Torsion}) {
+        for (TestKind k : calibratedKinds()) {
             if (std::find(kinds.begin(), kinds.end(), toString(k)) != kinds.end()) continue;
             ip.candidates.push_back(candidateTarget(study, analysis, k, slopeFeature(k), to));
             ip.candidates.push_back(candidateTarget(study, analysis, k, peakFeature(k), to));

@@ -14,6 +14,7 @@
 #include "core/Error.h"
 #include "core/JsonText.h"
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "fitting/calibration/Calibration.h"
 #include "fitting/calibration/LabFeaturePool.h"
 
@@ -30,13 +31,13 @@ constexpr int kGapMapStage = 6;
 // The lab's speed of a test in its own units, the group key's speed.
 std::string speedLabel(const TestRecord& r) {
     if (!r.rateSi) return "";
-    if (r.kind == TestKind::Torsion) return significantDigits(*r.rateSi * 180.0 / std::numbers::pi * 60.0) + " °/min";
+    if (traitsOf(r.kind).angular) return significantDigits(*r.rateSi * 180.0 / std::numbers::pi * 60.0) + " °/min";
     return significantDigits(*r.rateSi * 60e3) + " mm/min";
 }
 
 // The phase's feature name for a test kind.
 std::string phaseFeature(const std::string& phase, TestKind kind) {
-    const bool torsion = kind == TestKind::Torsion;
+    const bool torsion = traitsOf(kind).angular;
     if (phase == "toe") return torsion ? "toe_deg" : "toe_mm";
     if (phase == "slope") return slopeFeature(kind);
     if (phase == "knee") return "knee_fraction";
@@ -115,11 +116,11 @@ std::vector<NotTestable> effectsNotTestable(const Study& study, const std::vecto
     bool clamped = false;
     for (const auto& t : study.tests) {
         if (t.rateSi) speeds[t.kind].insert(*t.rateSi);
-        clamped = clamped || t.kind != TestKind::Bending;
+        clamped = clamped || traitsOf(t.kind).gripped;
         if (const Specimen* s = study.findSpecimen(t.specimenId)) {
             if (!s->moistureGroup.empty()) moistureGroups.insert(s->moistureGroup);
             if (s->moisturePct) moistureContents.insert(*s->moisturePct);
-            if (t.kind == TestKind::Torsion) torsionDirections.insert(s->direction);
+            if (traitsOf(t.kind).angular) torsionDirections.insert(s->direction);
         }
     }
     // Kinds at different speeds strain at different rates too, so the rate
@@ -174,7 +175,7 @@ GapMapWorkflowResult runGapMap(const Study& study, Simulator& simulator, const f
         g.kind = toString(t.kind);
         g.part = t.part;
         g.moistureGroup = t.moistureGroup;
-        g.direction = t.kind == TestKind::Torsion ? t.direction : "";
+        g.direction = traitsOf(t.kind).angular ? t.direction : "";
         g.speed = speedLabel(*rec);
         g.speedSi = rec->rateSi.value_or(0.0);
         const std::string label = g.label();

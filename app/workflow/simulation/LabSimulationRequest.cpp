@@ -1,8 +1,12 @@
 #include "app/workflow/simulation/LabSimulationRequest.h"
 
+#include <cmath>
+#include <numbers>
+
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
+#include "core/TestKindTraits.h"
 #include "core/Units.h"
 #include "sim/VirtualTest.h"
 
@@ -19,6 +23,19 @@ double toSi(double value, const std::string& unit, const char* fallbackUnit, Dim
     return u.toSi(value);
 }
 
+// The radius of the circle of the section's area.
+double equalAreaRadius(const SpecimenGeometry& g) {
+    if (g.sectionPolygon_m.empty()) return g.radius_m;
+    double twiceArea = 0.0;
+    const auto& v = g.sectionPolygon_m;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const auto& [y0, z0] = v[i];
+        const auto& [y1, z1] = v[(i + 1) % v.size()];
+        twiceArea += y0 * z1 - y1 * z0;
+    }
+    return std::sqrt(0.5 * std::abs(twiceArea) / std::numbers::pi);
+}
+
 }  // namespace
 
 AssembledRun assembleRun(const LabSimulationRequest& q) {
@@ -26,8 +43,8 @@ AssembledRun assembleRun(const LabSimulationRequest& q) {
     a.parameters = q.parameters;
     a.settings = q.settings;
 
-    if (!(q.length_mm > 0)) throw Error("the specimen length must be positive (mm)");
-    a.geometry.length_m = q.length_mm * 1e-3;
+    const TestKindTraits& kind = traitsOf(q.test);
+    if (q.length_mm < 0 || std::isnan(q.length_mm)) throw Error("the specimen length must be positive (mm)");
     if (!q.sectionPolygon_m.empty()) {
         if (q.radius_mm > 0) throw Error("give either a radius or a section outline, not both");
         a.geometry.sectionPolygon_m = q.sectionPolygon_m;
@@ -39,33 +56,36 @@ AssembledRun assembleRun(const LabSimulationRequest& q) {
         a.geometry.radius_m = LabSimulationRequest::kDefaultRadius_mm * 1e-3;
         a.geometry.radiusKind = "default " + significantDigits(LabSimulationRequest::kDefaultRadius_mm, 3) + " mm";
     }
+    // No length given: the test's own specimen (core/TestKindTraits), the
+    // lab's petiole or, for compression, a cylinder of so many diameters of
+    // the section's equal-area circle.
+    if (q.length_mm > 0) a.geometry.length_m = q.length_mm * 1e-3;
+    else if (kind.defaultLengthInDiameters > 0)
+        a.geometry.length_m = kind.defaultLengthInDiameters * 2.0 * equalAreaRadius(a.geometry);
+    else a.geometry.length_m = kind.defaultLength_mm * 1e-3;
 
     SimulationProtocol& p = a.protocol;
     p.kind = q.test;
-    const bool torsion = q.test == TestKind::Torsion;
-    p.direction = torsion ? (q.direction == TwistDirection::None ? TwistDirection::Left : q.direction)
-                          : TwistDirection::None;
+    p.direction = kind.angular ? (q.direction == TwistDirection::None ? TwistDirection::Left : q.direction)
+                               : TwistDirection::None;
     p.span_m = q.span_mm * 1e-3;
     p.grip_m = q.grip_mm * 1e-3;
-    const auto study = sim::VirtualTestOptions::studyLabSpeed(q.test);
-    const auto studyEnd = sim::VirtualTestOptions::studyLabEnd(q.test);
     // 0 keeps the solver's default (the same study value, in SI), so a request
     // that names the study's speed and one that leaves it out run alike.
     if (q.speed < 0) throw Error("the loading speed must be positive");
     if (q.speed > 0)
-        p.rateSi = toSi(q.speed, q.speedUnit, study.unit,
-                        torsion ? Dimension::AngularVelocity : Dimension::Velocity, "loading speed");
+        p.rateSi = toSi(q.speed, q.speedUnit, kind.studySpeed.unit,
+                        kind.angular ? Dimension::AngularVelocity : Dimension::Velocity, "loading speed");
     if (q.end < 0) throw Error("the end displacement or angle must be positive");
-    if (q.end > 0)
-        p.endDisplacement = toSi(q.end, q.endUnit, studyEnd.unit, torsion ? Dimension::Angle : Dimension::Length,
-                                 "end of the loading");
+    if (q.end > 0) p.endDisplacement = toSi(q.end, q.endUnit, kind.studyEnd.unit, kind.x.dimension, "end of the loading");
 
-    if (q.test == TestKind::Bending) {
+    if (kind.spanned) {
         if (!(q.span_mm > 0)) throw Error("the bending span must be positive (mm)");
         if (p.span_m >= a.geometry.length_m)
             throw Error("the bending span (" + significantDigits(q.span_mm, 4) + " mm) must be shorter than the " +
-                        "specimen (" + significantDigits(q.length_mm, 4) + " mm)");
-    } else {
+                        "specimen (" + significantDigits(a.geometry.length_m * 1e3, 4) + " mm)");
+    }
+    if (kind.gripped) {
         if (q.grip_mm < 0) throw Error("the grip length must not be negative (mm)");
         sim::VirtualTestOptions clamps;
         clamps.setLabGrip(p.grip_m);

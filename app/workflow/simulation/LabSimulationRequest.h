@@ -3,8 +3,8 @@
 // loading in the lab's units, the parameters and the solver settings. The CLI
 // (`petiolab simulate`) and the Simulation page both fill one and run it with
 // runLabSimulation, so they assemble the same run and report the same numbers
-// (issue 15). Every default is written once: the study's speeds and extents
-// in sim::VirtualTestOptions, the rest below.
+// (issue 15). Every default is written once: the study's speeds, extents and
+// specimen lengths in core/TestKindTraits, the rest below.
 //
 // Named Lab... because core's SimulationRequest is the SI request that
 // fitting/ hands a Simulator; assembleRun turns this one into that one's parts.
@@ -25,7 +25,6 @@ struct LabSimulationRequest {
     // equivalent radius is about 3.4 mm); calibration uses it too when a study
     // has no section record.
     static constexpr double kDefaultRadius_mm = 3.5;
-    static constexpr double kDefaultLength_mm = 70.0;  // the study's specimens
     static constexpr double kDefaultSpan_mm = 50.0;    // the study's three-point span
 
     TestKind test = TestKind::Bending;
@@ -34,14 +33,14 @@ struct LabSimulationRequest {
     double radius_mm = 0.0;  // 0: kDefaultRadius_mm, said so in the results
     std::vector<std::pair<double, double>> sectionPolygon_m;  // (y, z) around the centroid
     std::string sectionLabel;  // where the polygon came from, said in the results
-    double length_mm = kDefaultLength_mm;
+    double length_mm = 0.0;  // 0: the test's own (core/TestKindTraits: 70 mm, compression L/D = 2)
     double span_mm = kDefaultSpan_mm;  // bending
-    double grip_mm = 0.0;  // tension, torsion: held in each grip; 0: a seventh of the length, at most 10 mm
+    double grip_mm = 0.0;  // gripped tests: held in each grip; 0: a seventh of the length, at most 10 mm
     // The loading, in the lab's units: any core/Units spelling of a speed
     // (mm/s, mm/min) or, for torsion, of an angular speed (°/min, rpm).
-    double speed = 0.0;      // 0: the study's (VirtualTestOptions::studyLabSpeed)
+    double speed = 0.0;      // 0: the study's (TestKindTraits::studySpeed)
     std::string speedUnit;   // empty: the study's unit for the test
-    double end = 0.0;        // 0: the study's extent (VirtualTestOptions::studyLabEnd)
+    double end = 0.0;        // 0: the study's extent (TestKindTraits::studyEnd)
     std::string endUnit;     // empty: mm, or ° for torsion
     TwistDirection direction = TwistDirection::Left;  // torsion only
     sim::DemRunSettings settings;

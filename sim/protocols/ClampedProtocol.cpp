@@ -1,0 +1,36 @@
+#include "sim/protocols/ClampedProtocol.h"
+
+#include "core/Error.h"
+
+namespace petiolab::sim {
+
+void ClampedProtocol::holdEnds(DemWorld& world, const SpecimenInfo& info, double clamp_m) {
+    const Particles& p = world.particles();
+    const double L = info.length_m;
+    KinematicGroup lower, upper;
+    lower.name = "lower clamp";
+    upper.name = "upper clamp";
+    double xl = 0, xu = 0;
+    for (int i = 0; i < p.size(); ++i) {
+        if (p.group[i] >= 0) continue;
+        if (p.x[i].x() < clamp_m) {
+            lower.members.push_back(i);
+            xl += p.x[i].x();
+        } else if (p.x[i].x() > L - clamp_m) {
+            upper.members.push_back(i);
+            xu += p.x[i].x();
+        }
+    }
+    if (lower.members.empty() || upper.members.empty()) throw Error("a clamp holds no spheres: check the clamp length");
+    lower.centre0 = {xl / lower.members.size(), 0, 0};
+    upper.centre0 = {xu / upper.members.size(), 0, 0};
+    lower.axis = upper.axis = {1, 0, 0};
+    fixed_ = world.addGroup(lower);
+    moving_ = world.addGroup(upper);
+}
+
+double ClampedProtocol::clampSpacing(const DemWorld& world) const {
+    return world.group(moving_).centre0.x() - world.group(fixed_).centre0.x();
+}
+
+}  // namespace petiolab::sim

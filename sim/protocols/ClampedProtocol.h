@@ -1,0 +1,19 @@
+#pragma once
+// The tests that hold the specimen's two ends in rigid fixtures (kinematic
+// sphere groups): the lower one fixed, the upper one driven. Tension and
+// torsion clamp the lab's grip length; compression's platens hold the end
+// layer of spheres.
+#include "sim/protocols/Protocol.h"
+
+namespace petiolab::sim {
+
+class ClampedProtocol : public Protocol {
+protected:
+    // Groups the spheres within `clamp_m` of each end; throws when either is empty.
+    void holdEnds(DemWorld& world, const SpecimenInfo& info, double clamp_m);
+    // The distance between the two groups' centroids along the axis (m).
+    double clampSpacing(const DemWorld& world) const;
+    int fixed_ = -1, moving_ = -1;
+};
+
+}  // namespace petiolab::sim
