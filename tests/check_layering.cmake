@@ -3,10 +3,14 @@
 # fitting: never sim/ or imaging/; sim: never fitting/ or imaging/.
 set(_failed FALSE)
 
-# Every line of a .h or .cpp under FOLDER that matches PATTERN is reported with WHY.
+# Every line of a .h or .cpp under FOLDER that matches PATTERN is reported
+# with WHY; an optional fourth argument is a regex of the files exempted.
 function(forbid folder pattern why)
   file(GLOB_RECURSE _files "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.cpp")
   foreach(_file IN LISTS _files)
+    if(ARGC GREATER 3 AND _file MATCHES "${ARGV3}")
+      continue()
+    endif()
     file(STRINGS "${_file}" _hits REGEX "${pattern}")
     if(_hits)
       message(SEVERE_ERROR "${_file}: ${why}: ${_hits}")
@@ -34,6 +38,18 @@ endforeach()
 foreach(_folder IN ITEMS core imaging fitting app/cli app/gui app/report)
   forbid(${_folder} "runDemTest *\\(" "assembles a run itself (runDemTest); use app/workflow's runLabSimulation")
 endforeach()
+
+# Issue 15: the test kinds are a registry, not an enum to switch on. What a
+# kind is (axes, units, grips, speeds) is core/TestKindTraits; what the solver
+# does for it is its protocol in sim/protocols. No switch on the kind
+# elsewhere, except app/workflow/sample: the continuum truth and the sample
+# study generator are the independent construction (beam and shaft theory)
+# the solver is checked against, so they keep their own mechanics per kind.
+forbid(core "case +TestKind::" "switches on the test kind; read core/TestKindTraits" "/core/(TestKindTraits|TestRecord)\\.cpp$")
+forbid(sim "case +TestKind::" "switches on the test kind; a protocol in sim/protocols does it" "/sim/protocols/")
+forbid(fitting "case +TestKind::" "switches on the test kind; read core/TestKindTraits")
+forbid(imaging "case +TestKind::" "switches on the test kind")
+forbid(app "case +TestKind::" "switches on the test kind; read core/TestKindTraits" "/app/workflow/sample/")
 
 if(_failed)
   message(FATAL_ERROR "layering rules broken")

@@ -161,6 +161,10 @@ ImagesPage::ImagesPage(StudyDocument& doc, JobManager& jobs, QWidget* parent)
         for (const auto& im : doc_.study().images) list_->addItem(QString::fromStdString(im.id));
         status_->setText(doc_.study().images.empty() ? tr("This study has no SEM images.") : QString());
         fillResults();
+        // The first image with its overlay, as soon as the study is open: the
+        // outline and bundles are not stored in the study, so the image is
+        // analysed again (in the background) with the page's options.
+        if (list_->count() > 0) list_->setCurrentRow(0);
     });
     // The section results of the study's own analysis (the one `study analyse`
     // runs, started when the study opens) are listed without pressing anything;

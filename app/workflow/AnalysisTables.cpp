@@ -8,6 +8,7 @@
 
 #include "app/workflow/StudyAnalysis.h"
 #include "core/AtomicFile.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::app {
 
@@ -96,7 +97,7 @@ std::string torsionTestsCsv(const StudyAnalysisResult& r) {
          "linear_from_deg,linear_to_deg,peak_torque_Nmm,angle_at_peak_deg,failure_angle_deg,work_to_peak_Nmm,"
          "model,warnings,error\n";
     for (const auto& t : r.tests) {
-        if (t.kind != TestKind::Torsion) continue;
+        if (!traitsOf(t.kind).angular) continue;
         o << cell(t.testId) << "," << cell(t.specimenId) << "," << cell(t.part) << "," << cell(t.moistureGroup) << ","
           << cell(t.direction) << ",";
         if (t.torsion) {
@@ -119,7 +120,7 @@ std::string forceTestsCsv(const StudyAnalysisResult& r) {
     o << "test,specimen,kind,part,moisture_group,stiffness_N_per_mm,stiffness_se_N_per_mm,linear_r2,"
          "peak_force_N,displacement_at_peak_mm,fracture_displacement_mm,work_to_peak_Nmm,model,warnings,error\n";
     for (const auto& t : r.tests) {
-        if (t.kind == TestKind::Torsion) continue;
+        if (traitsOf(t.kind).angular) continue;
         o << cell(t.testId) << "," << cell(t.specimenId) << "," << toString(t.kind) << "," << cell(t.part) << ","
           << cell(t.moistureGroup) << ",";
         if (t.force) {
@@ -140,7 +141,7 @@ std::string moduliCsv(const StudyAnalysisResult& r) {
     std::ostringstream o;
     o << "test,specimen,part,moisture_group,direction,length_mm,slope_Nmm_per_rad,K_mm4,K_source,G_MPa,G_se_MPa\n";
     for (const auto& t : r.tests) {
-        if (t.kind != TestKind::Torsion || !t.torsion || !t.torsion->modulus) continue;
+        if (!traitsOf(t.kind).angular || !t.torsion || !t.torsion->modulus) continue;
         const auto& m = *t.torsion->modulus;
         o << cell(t.testId) << "," << cell(t.specimenId) << "," << cell(t.part) << "," << cell(t.moistureGroup) << ","
           << cell(t.direction) << "," << num(m.length_m * 1e3) << "," << num(m.slope_Nm_per_rad * 1e3) << ","
@@ -164,7 +165,7 @@ std::string analysisSummaryText(const StudyAnalysisResult& r) {
     std::ostringstream o;
     int torsion = 0, force = 0, failed = 0, moduli = 0;
     for (const auto& t : r.tests) {
-        (t.kind == TestKind::Torsion ? torsion : force)++;
+        (traitsOf(t.kind).angular ? torsion : force)++;
         failed += !t.error.empty();
         moduli += t.G_Pa.has_value();
     }

@@ -1,5 +1,6 @@
 #include "fitting/calibration/CalibrationTarget.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,14 +8,24 @@
 
 namespace petiolab::fitting {
 
-std::vector<CalibrationFactor> studyBondFactors() {
-    return {
-        {"bond_normal_stiffness_N_per_m3", 1.0e9, 5.0e9},
-        {"bond_shear_stiffness_N_per_m3", 2.5e9, 7.5e9},
-        {"bond_normal_strength_Pa", 1.0e11, 2.0e11},
-        {"bond_shear_strength_Pa", 5.0e10, 1.0e11},
-        {"bond_disk_scale", 1.0, 1.5},
+std::vector<CalibrationFactor> studyBondFactors(const std::vector<ParameterSpec>& specs) {
+    // The study's Table 3 by the parameters' roles, so a solver that names its
+    // fields differently gets the same ranges.
+    namespace R = ParameterRole;
+    const std::pair<const char*, std::pair<double, double>> table[] = {
+        {R::BondNormalStiffness, {1.0e9, 5.0e9}},  {R::BondShearStiffness, {2.5e9, 7.5e9}},
+        {R::BondNormalStrength, {1.0e11, 2.0e11}}, {R::BondShearStrength, {5.0e10, 1.0e11}},
+        {R::BondRadiusScale, {1.0, 1.5}},
     };
+    std::vector<CalibrationFactor> out;
+    for (const auto& [role, range] : table) {
+        const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.role == role; });
+        if (it == specs.end())
+            throw Error(std::string("the study's ranges (Table 3) need a parameter of role '") + role +
+                        "', which the simulator does not declare");
+        out.push_back({it->name, range.first, range.second});
+    }
+    return out;
 }
 
 bool isElasticFeature(const std::string& feature) {

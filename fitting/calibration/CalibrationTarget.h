@@ -50,8 +50,9 @@ struct CalibrationFactor {
 bool isElasticFeature(const std::string& feature);
 
 // The five bond factors of the study with its screening ranges (DESIGN.md
-// section 1, the study's Table 3).
-std::vector<CalibrationFactor> studyBondFactors();
+// section 1, the study's Table 3), named as the simulator's parameter specs
+// name the roles; throws Error when a role is missing.
+std::vector<CalibrationFactor> studyBondFactors(const std::vector<ParameterSpec>& specs);
 
 // Parses "name:low:high,..." into factors; throws Error naming the bad entry.
 std::vector<CalibrationFactor> parseFactorList(const std::string& text);

@@ -140,9 +140,9 @@ EffectivePropertyMap measureEffectiveProperties(RunPool& pool, const BondParamet
         for (int k = 0; k < 2; ++k) {
             const SimulationResult& t = res[2 * k];
             const SimulationResult& q = res[2 * k + 1];
-            const double gauge = diagnostic(t, "gauge_length_mm", L * 1e3) * 1e-3;
+            const double gauge = diagnostic(t, SimulationKey::GaugeLength_mm, L * 1e3) * 1e-3;
             const double E = feature(t, "slope_N_per_mm", "tension") * 1e3 * gauge / A;
-            const double G = feature(q, "slope_Nmm_per_rad", "torsion") * 1e-3 * diagnostic(q, "gauge_length_mm", L * 1e3) *
+            const double G = feature(q, "slope_Nmm_per_rad", "torsion") * 1e-3 * diagnostic(q, SimulationKey::GaugeLength_mm, L * 1e3) *
                              1e-3 / J;
             (k == 0 ? m.e1 : m.e2) = E / (sn * d);
             (k == 0 ? m.g1 : m.g2) = G / (sn * d);

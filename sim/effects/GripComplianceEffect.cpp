@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "core/TestKindTraits.h"
 
 namespace petiolab::sim {
 
@@ -22,13 +23,12 @@ GripComplianceEffect::GripComplianceEffect(double tension_m_per_N, double torsio
 }
 
 void GripComplianceEffect::adjustTest(VirtualTestOptions& o) const {
-    if (o.kind == TestKind::Tension) {
-        o.gripCompliance = tension_;
-        o.gripSlip = tensionSlip_;
-    } else if (o.kind == TestKind::Torsion) {
-        o.gripCompliance = torsion_;
-        o.gripSlip = torsionSlip_;
-    }
+    // A test held in grips: the axial spring for a force test, the twist
+    // spring for an angular one; a test without grips has neither.
+    const TestKindTraits& t = traitsOf(o.kind);
+    if (!t.gripped) return;
+    o.gripCompliance = t.angular ? torsion_ : tension_;
+    o.gripSlip = t.angular ? torsionSlip_ : tensionSlip_;
 }
 
 }  // namespace petiolab::sim

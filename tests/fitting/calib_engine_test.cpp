@@ -151,6 +151,30 @@ TEST(CalibEngine, CombinedErrorAndBadInput) {
     EXPECT_EQ(parseFactorList("a:1:2,b:3:4").size(), 2u);
 }
 
+// The study's Table 3 ranges (DESIGN.md section 1: S_n 1-5e9, S_t 2.5-7.5e9
+// N/m^3, strengths 1-2e11 and 0.5-1e11 Pa, R_B/r 1-1.5) reach a solver by its
+// parameters' roles, whatever it calls them; a missing role is an error.
+TEST(CalibEngine, StudyRangesFindTheirParametersByRole) {
+    namespace R = ParameterRole;
+    std::vector<ParameterSpec> specs;
+    for (const char* role :
+         {R::BondShearStrength, R::BondRadiusScale, R::BondNormalStiffness, R::BondShearStiffness, R::BondNormalStrength})
+        specs.push_back({std::string("my_") + role, role, "", 0, 0, 0, "", "", 0});
+    const std::vector<CalibrationFactor> f = studyBondFactors(specs);
+    ASSERT_EQ(f.size(), 5u);
+    EXPECT_EQ(f[0].name, "my_bond_normal_stiffness");
+    EXPECT_EQ(f[0].low, 1.0e9);
+    EXPECT_EQ(f[0].high, 5.0e9);
+    EXPECT_EQ(f[1].name, "my_bond_shear_stiffness");
+    EXPECT_EQ(f[1].low, 2.5e9);
+    EXPECT_EQ(f[3].name, "my_bond_shear_strength");
+    EXPECT_EQ(f[3].high, 1.0e11);
+    EXPECT_EQ(f[4].name, "my_bond_radius_scale");
+    EXPECT_EQ(f[4].high, 1.5);
+    specs.pop_back();  // no normal strength
+    EXPECT_THROW(studyBondFactors(specs), Error);
+}
+
 // A CCD too small to reach the target (half-range 0.05 of the screening's:
 // the surface's optimum lies on the design's sphere, about 2 % short of the
 // hand-worked y = 11) designs again around it, unless the surfaces' predicted

@@ -41,6 +41,7 @@
 #include "core/StudyIO.h"
 #include "fitting/doe/LenthAnalysis.h"
 #include "fitting/doe/RegressionFit.h"
+#include "sim/DemSimulator.h"
 
 using namespace petiolab;
 using namespace petiolab::app;
@@ -52,7 +53,7 @@ namespace {
 CalibrationWorkflowOptions standInOptions(std::uint64_t seed = 1) {
     CalibrationWorkflowOptions o;  // the CLI's default targets and held-out tests
     o.base.name = "stand-in base";
-    for (const auto& f : fitting::studyBondFactors()) o.base.values[f.name] = f.mid();
+    for (const auto& f : fitting::studyBondFactors(sim::DemSimulator().parameterSpecs())) o.base.values[f.name] = f.mid();
     o.jobs = 2;
     o.seed = seed;
     return o;

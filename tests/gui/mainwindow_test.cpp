@@ -151,6 +151,21 @@ private slots:
             QVERIFY2(!shown.isEmpty() && shown != "–", id.c_str());
             QCOMPARE(shown, QString::fromStdString(formatNumber(rec.at("area_mm2").get<double>(), 5)));
         }
+        // And the first image with its overlay, still with nothing pressed: the
+        // page's result is that image's, with the area the CLI stored for it.
+        QVERIFY(w->jobs().waitForAll(120000));
+        const imaging::SectionResult* shownSection = w->imagesPage()->result();
+        QVERIFY(shownSection != nullptr);
+        QVERIFY(w->imagesPage()->view()->scene()->items().size() > 1);  // the image and its layers
+        const std::string firstImage = study.images.front().id;
+        bool matched = false;
+        for (const auto& [key, rec] : sections.items())
+            if (rec.at("image_id").get<std::string>() == firstImage) {
+                QVERIFY(std::abs(shownSection->geometry.area * 1e6 - rec.at("area_mm2").get<double>()) <
+                        1e-9 * rec.at("area_mm2").get<double>());
+                matched = true;
+            }
+        QVERIFY2(matched, firstImage.c_str());
     }
 
     void draggingWindowChangesModulusAndUndoRestores() {

@@ -67,6 +67,7 @@ struct Context {
     ParameterSet base;  // with the study's particle size
     double particleDiameter_m = 0.0;
     const fitting::EffectivePropertyMap* map = nullptr;
+    std::vector<ParameterSpec> specs;  // the simulator's parameters
 };
 
 fitting::CalibrationParams engineParams(const CalibrationWorkflowOptions& o) {
@@ -86,7 +87,7 @@ CalibrationRun calibrateTargets(const Context& c, const std::vector<CalibrationT
     sp.normalStrength = c.names.normalStrength;
     sp.shearStrength = c.names.shearStrength;
     std::vector<CalibrationFactor> explicitFactors = c.options.factors;
-    if (explicitFactors.empty() && c.options.ranges == "study") explicitFactors = fitting::studyBondFactors();
+    if (explicitFactors.empty() && c.options.ranges == "study") explicitFactors = fitting::studyBondFactors(c.specs);
     else if (explicitFactors.empty() && c.options.ranges != "data")
         throw Error("--ranges '" + c.options.ranges + "': expected data, study or name:low:high,...");
     if (explicitFactors.empty()) {
@@ -211,8 +212,8 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     po.cacheFolder = study.folder / "calibration" / "cache";
     fitting::LabFeaturePool analysed(simulator, factory, po);
     fitting::RunPool& pool = analysed.pool();
-    Context c{study, analysis, options, pool, fitting::BondParameterNames::of(analysed.simulator()), options.base, 0.0,
-              nullptr};
+    Context c{study,   analysis, options, pool, fitting::BondParameterNames::of(analysed.simulator()), options.base, 0.0,
+              nullptr, analysed.simulator().parameterSpecs()};
     {
         const double given = c.base.values.count(c.names.particleDiameter) ? c.base.get(c.names.particleDiameter) : 0.0;
         SpecimenGeometry ref;

@@ -47,6 +47,9 @@ Mechanics mechanicsOf(const ContinuumTruthParameters& p, TestKind kind, double r
             m.slope = G * J / Lg;
             m.peak = tau * J / r;
             break;
+        case TestKind::Compression:
+            throw Error("continuum truth: no compression tests (its specimens are petioles of " +
+                        std::to_string(p.length_mm) + " mm, not short cylinders)");
     }
     return m;
 }
