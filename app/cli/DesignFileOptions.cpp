@@ -15,15 +15,6 @@ namespace {
 constexpr double kMaxResponseMagnitude = 1e150;
 }  // namespace
 
-std::vector<std::string> splitList(const std::string& text) {
-    std::vector<std::string> out;
-    std::string item;
-    std::istringstream in(text);
-    while (std::getline(in, item, ','))
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
-
 void addDesignFileOptions(CLI::App& cmd, DesignFileOptions& o, const std::string& defaultModel) {
     o.model = defaultModel;
     cmd.add_option("data", o.file, "Design file: CSV with a header naming factors and responses")->required();

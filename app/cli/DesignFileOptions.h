@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/CliContext.h"
+#include "core/CommaList.h"  // splitList, used with these options
 #include "fitting/doe/DesignCheck.h"
 #include "fitting/doe/DesignData.h"
 #include "fitting/doe/RegressionFit.h"
@@ -40,7 +41,5 @@ struct LoadedDesign {
 
 // Loads, checks (warnings go to ctx.feedback) and fits. Throws Error.
 LoadedDesign loadAndFit(const DesignFileOptions& o, CliContext& ctx);
-
-std::vector<std::string> splitList(const std::string& text);
 
 }  // namespace petiolab::app

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
+#include "app/gui/CalibrationSetupPanel.h"
 #include "app/gui/JobManager.h"
 #include "app/gui/StudyDocument.h"
 #include "app/gui/TableFill.h"
@@ -20,7 +21,6 @@
 #include "fitting/doe/CentralComposite.h"
 #include "fitting/doe/TwoLevelFactorial.h"
 #include "sim/DemSimulator.h"
-#include "sim/ModelParameters.h"
 
 namespace petiolab::app {
 
@@ -55,7 +55,8 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
       preset_(new QComboBox), stage_(new QComboBox), target_(new QComboBox), xFactor_(new QComboBox),
       yFactor_(new QComboBox),
       tabs_(new QTabWidget), pareto_(new QCustomPlot), surface_(new QCustomPlot), overlayBox_(new QWidget),
-      overlayLayout_(new QVBoxLayout(overlayBox_)), summary_(new QPlainTextEdit) {
+      overlayLayout_(new QVBoxLayout(overlayBox_)), summary_(new QPlainTextEdit),
+      setupPanel_(new CalibrationSetupPanel) {
     setObjectName("CalibrationPage");
     status_->setObjectName("calibrationStatus");
     status_->setWordWrap(true);
@@ -108,6 +109,7 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     auto* overlayScroll = new QScrollArea;
     overlayScroll->setWidget(overlayBox_);
     overlayScroll->setWidgetResizable(true);
+    tabs_->addTab(setupPanel_, tr("Setup"));
     tabs_->addTab(designs, tr("Designs"));
     tabs_->addTab(anova, tr("ANOVA"));
     tabs_->addTab(pareto_, tr("Pareto chart"));
@@ -130,6 +132,10 @@ CalibrationPage::CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* 
     connect(xFactor_, &QComboBox::currentIndexChanged, this, [this] { redrawSurface(); });
     connect(yFactor_, &QComboBox::currentIndexChanged, this, [this] { redrawSurface(); });
     connect(&doc_, &StudyDocument::studyOpened, this, &CalibrationPage::onStudyOpened);
+    // The targets to choose from are the study's: offered once its analysis is in.
+    connect(&doc_, &StudyDocument::analysisChanged, this, [this] {
+        if (const auto a = doc_.analysis()) setupPanel_->offerStudy(*a);
+    });
     connect(&jobs_, &JobManager::jobFinished, this, [this](int id) {
         if (id != job_) return;
         job_ = 0;
@@ -207,18 +213,32 @@ bool CalibrationPage::loadResultsFromStudy() {
     }
 }
 
+CalibrationSetup CalibrationPage::setup() const {
+    CalibrationSetup s = setupPanel_->setup();
+    s.preset = preset_->currentText().toStdString();
+    return s;
+}
+
 int CalibrationPage::startCalibration() {
     if (!doc_.isOpen() || job_ != 0) return 0;
-    CalibrationWorkflowOptions options = options_;
-    if (!customSetup_) {
-        try {
-            options.base = sim::loadPreset(CalibrationWorkflowOptions::kDefaultBasePreset);
-        } catch (const Error& e) {
-            status_->setText(tr("Cannot run: %1").arg(QString::fromStdString(e.message())));
-            return 0;
+    CalibrationWorkflowOptions options;
+    try {
+        // The CLI's checks and conversions (calibrationOptions), on the Setup
+        // tab's fields; a stand-in setup keeps its own parameters and pool.
+        if (!customSetup_) {
+            options = calibrationOptions(setup());
+        } else {
+            CalibrationSetup s = setup();
+            s.jobs = options_.jobs;
+            s.seed = options_.seed;
+            s.replicates = options_.replicates;
+            s.identifiability = options_.identifiability;
+            options = calibrationOptions(s, options_.base);
         }
+    } catch (const Error& e) {
+        status_->setText(tr("Cannot run: %1").arg(QString::fromStdString(e.message())));
+        return 0;
     }
-    options.preset = preset_->currentText().toStdString();
     const Study study = doc_.study();
     const fitting::SimulatorFactory factory = factory_;
     auto out = std::make_shared<std::optional<CalibrationResults>>();

@@ -20,6 +20,7 @@
 #include "app/report/CalibrationResults.h"
 #include "app/report/ParetoChart.h"
 #include "app/report/ResponseSurfaceFigure.h"
+#include "app/workflow/calibration/CalibrationSetup.h"
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 #include "fitting/calibration/RunPool.h"
 
@@ -34,6 +35,7 @@ class QVBoxLayout;
 
 namespace petiolab::app {
 
+class CalibrationSetupPanel;
 class JobManager;
 class StudyDocument;
 
@@ -42,10 +44,14 @@ class CalibrationPage : public QWidget {
 public:
     CalibrationPage(StudyDocument& doc, JobManager& jobs, QWidget* parent = nullptr);
 
-    // What a run uses: by default sim::DemSimulator and the CLI's defaults
-    // (targets, held-out tests, base preset "study-calibrated"); tests swap in
-    // a cheap analytic simulator. The preset combo sets options.preset.
+    // What a run uses: by default sim::DemSimulator and the Setup tab's
+    // fields, which start at the CLI's defaults. Tests swap in a cheap
+    // analytic simulator with its own base parameters, jobs and seed; the
+    // fields still choose targets, held-out tests, ranges and factors.
     void setRunSetup(fitting::SimulatorFactory factory, CalibrationWorkflowOptions options);
+    // The Setup tab (CalibrationSetupPanel) with the resolution preset: what
+    // `petiolab calibrate` is given.
+    CalibrationSetup setup() const;
     // Starts the run as a job; returns its id, 0 when no study is open or a
     // run is already going.
     int startCalibration();
@@ -78,6 +84,7 @@ public:
     const ParetoItems& paretoItems() const { return paretoItems_; }
     const ResponseSurfaceItems& surfaceItems() const { return surfaceItems_; }
     QPlainTextEdit* summaryView() const { return summary_; }
+    CalibrationSetupPanel* setupPanel() const { return setupPanel_; }
 
 private:
     void showPlannedDesigns();
@@ -110,6 +117,7 @@ private:
     QVBoxLayout* overlayLayout_;
     std::vector<QCustomPlot*> overlays_;
     QPlainTextEdit* summary_;
+    CalibrationSetupPanel* setupPanel_;
     ParetoItems paretoItems_;
     ResponseSurfaceItems surfaceItems_;
 };

@@ -14,6 +14,8 @@
 #include <QtTest>
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -27,6 +29,7 @@
 #include "CalibrationStandIn.h"
 #include "GuiTestStudy.h"
 #include "app/gui/CalibrationPage.h"
+#include "app/gui/CalibrationSetupPanel.h"
 #include "app/gui/CurvesPage.h"
 #include "app/gui/JobManager.h"
 #include "app/gui/MainWindow.h"
@@ -36,6 +39,7 @@
 #include "app/report/QuadraticSurface.h"
 #include "app/report/ReportBuilder.h"
 #include "app/report/ReportExport.h"
+#include "app/workflow/calibration/CalibrationSetup.h"
 #include "app/workflow/calibration/CalibrationWorkflow.h"
 #include "core/AtomicFile.h"
 #include "core/StudyIO.h"
@@ -530,6 +534,102 @@ private slots:
         QVERIFY(page->overlayPlots().size() >= 2);
     }
 
+    // The Setup tab is `petiolab calibrate`'s options: at first the CLI's
+    // defaults; then a target left out, another weighted twice, torsion held
+    // out and explicit ranges give what the same CLI strings give, and a run
+    // writes those targets, that weight and that held-out kind.
+    void setupTabGivesWhatTheCliIsGiven() {
+        const fs::path dir = testRoot() / "calib-setup";
+        fs::remove_all(dir);
+        fs::copy(study_, dir, fs::copy_options::recursive);
+        auto w = makeWindow();
+        QVERIFY(w->openStudy(dir));
+        QElapsedTimer t;
+        t.start();
+        while ((w->document().analysisPending() || !w->document().analysis()) && t.elapsed() < 60000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        CalibrationPage* page = w->calibrationPage();
+        CalibrationSetupPanel* panel = page->setupPanel();
+        const std::vector<std::string> offered = defaultTargetSpecs(*w->document().analysis());
+        QCOMPARE(panel->targetsEditor()->rowCount(), static_cast<int>(offered.size()));
+        const CalibrationSetup cliDefaults;
+        const CalibrationSetup shown = page->setup();
+        QCOMPARE(shown.targets, cliDefaults.targets);
+        QCOMPARE(shown.holdout, cliDefaults.holdout);
+        QCOMPARE(shown.ranges, cliDefaults.ranges);
+        QCOMPARE(shown.base, cliDefaults.base);
+        QCOMPARE(shown.preset, cliDefaults.preset);
+
+        // Leave out the first target, weight the fifth twice, hold torsion out.
+        QVERIFY(offered.size() >= 6 && offered[0].rfind("tension.", 0) == 0);
+        panel->targetsEditor()->item(0, 0)->setCheckState(Qt::Unchecked);
+        qobject_cast<QDoubleSpinBox*>(panel->targetsEditor()->cellWidget(4, 2))->setValue(2.0);
+        panel->holdoutCombo()->setCurrentText("torsion");
+        std::string cliTargets;
+        for (std::size_t i = 1; i < offered.size(); ++i)
+            cliTargets += (i > 1 ? "," : "") + offered[i] + (i == 4 ? ":2" : "");
+        QCOMPARE(page->setup().targets, cliTargets);
+        QCOMPARE(page->setup().holdout, std::string("torsion"));
+
+        // Explicit ranges: the listed factors but the last, as name:low:high.
+        panel->rangesCombo()->setCurrentIndex(2);
+        QTableWidget& factors = *panel->factorsEditor();
+        QVERIFY(factors.isEnabled() && factors.rowCount() == 5);
+        factors.item(4, 0)->setCheckState(Qt::Unchecked);
+        factors.item(0, 3)->setText("4e9");
+        const ParameterSet base = standInOptions().base;
+        const CalibrationWorkflowOptions fromPage = calibrationOptions(page->setup(), base);
+        CalibrationSetup cli;
+        cli.targets = cliTargets;
+        cli.holdout = "torsion";
+        cli.ranges = "bond_normal_stiffness_N_per_m3:1e9:4e9,bond_shear_stiffness_N_per_m3:2.5e9:7.5e9,"
+                     "bond_normal_strength_Pa:1e11:2e11,bond_shear_strength_Pa:5e10:1e11";
+        const CalibrationWorkflowOptions fromCli = calibrationOptions(cli, base);
+        QVERIFY(fromPage.targets == fromCli.targets);
+        QVERIFY(fromPage.holdout == fromCli.holdout);
+        QCOMPARE(fromPage.factors.size(), fromCli.factors.size());
+        for (std::size_t i = 0; i < fromCli.factors.size(); ++i) {
+            QCOMPARE(fromPage.factors[i].name, fromCli.factors[i].name);
+            QCOMPARE(fromPage.factors[i].low, fromCli.factors[i].low);
+            QCOMPARE(fromPage.factors[i].high, fromCli.factors[i].high);
+        }
+        // An unreadable bound is refused before any run, naming the cell.
+        factors.item(1, 2)->setText("lots");
+        QCOMPARE(page->startCalibration(), 0);
+        QVERIFY2(page->statusLabel()->text().contains("bond_shear_stiffness_N_per_m3 low"),
+                 qPrintable(page->statusLabel()->text()));
+
+        // A run (stand-in) with the data ranges and the chosen targets.
+        panel->rangesCombo()->setCurrentIndex(0);
+        page->setRunSetup(standInFactory(false), standInOptions(3));
+        const int id = page->startCalibration();
+        QVERIFY2(id > 0, qPrintable(page->statusLabel()->text()));
+        QVERIFY(w->jobs().waitForAll(120000));
+        QVERIFY2(w->jobs().job(id)->state == JobManager::State::Done, qPrintable(w->jobs().job(id)->error));
+        const nlohmann::json j = nlohmann::json::parse(readFile(dir / "calibration" / "calibration.json"));
+        const nlohmann::json before = nlohmann::json::parse(readFile(study_ / "calibration" / "calibration.json"));
+        std::vector<std::string> fitted, expected;
+        std::map<std::string, double> weight, weightBefore;
+        for (const auto& x : j.at("targets")) {
+            fitted.push_back(x.at("id").get<std::string>());
+            weight[fitted.back()] = x.at("weight").get<double>();
+        }
+        for (const auto& x : before.at("targets")) weightBefore[x.at("id").get<std::string>()] = x.at("weight").get<double>();
+        for (std::size_t i = 1; i < offered.size(); ++i)
+            if (offered[i].rfind("torsion.", 0) != 0) expected.push_back(offered[i]);
+        QVERIFY(fitted == expected);
+        bool heldTorsion = false;
+        for (const auto& x : j.at("held_out_targets"))
+            heldTorsion = heldTorsion || x.at("id").get<std::string>().rfind("torsion.", 0) == 0;
+        QVERIFY(heldTorsion);
+        // Weights are normalised, so compare ratios: the doubled target against
+        // an unchanged one, here and in the default calibration.
+        const std::string& doubled = offered[4];
+        const std::string& other = offered[3];
+        const double ratio = (weight.at(doubled) / weight.at(other)) / (weightBefore.at(doubled) / weightBefore.at(other));
+        QVERIFY2(std::abs(ratio - 2.0) < 1e-9, qPrintable(QString::number(ratio, 'g', 17)));
+    }
+
     // The Curves page offers each quantity per test kind, as bars or boxes; a
     // box per group of the analysis, holding that group's n values.
     void curvesPageGroupBoxes() {
@@ -563,7 +663,7 @@ private slots:
         w->pages()->setCurrentWidget(w->calibrationPage());
         CalibrationPage* page = w->calibrationPage();
         const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "identifiability", "overlays", "summary"};
-        QCOMPARE(page->tabs()->count(), 8);
+        QCOMPARE(page->tabs()->count(), 9);
         for (int i = 0; i < page->tabs()->count(); ++i) {
             page->tabs()->setCurrentIndex(i);
             QTest::qWait(30);
