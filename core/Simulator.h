@@ -11,13 +11,14 @@
 #include "core/Feedback.h"
 #include "core/ParameterSet.h"
 #include "core/Specimen.h"
+#include "core/TestKindTraits.h"
 #include "core/TestRecord.h"
 
 namespace petiolab {
 
 // The specimen geometry a simulation is built from.
 struct SpecimenGeometry {
-    double length_m = 0.070;
+    double length_m = studyLength_m();  // the study's petiole (core/TestKindTraits)
     // Either a circle (radius_m > 0) or a polygon section (y, z in metres,
     // centred on the centroid), e.g. the outline of the real U.
     double radius_m = 0.0;
@@ -29,7 +30,7 @@ struct SimulationProtocol {
     TestKind kind = TestKind::Bending;
     double rateSi = 0.0;     // m/s or rad/s as in the lab
     TwistDirection direction = TwistDirection::None;
-    double span_m = 0.050;   // bending span
+    double span_m = studySpan_m();  // bending span: the study's (core/TestKindTraits)
     double endDisplacement = 0.0;  // stop after this much (m or rad); 0 = protocol default
     double grip_m = 0.0;     // tension, torsion: length held in each grip; 0 = the simulator's own
     // Above 1: a run whose analysed curve still peaks at its end (no failure

@@ -35,12 +35,17 @@ struct TestKindTraits {
     // short enough not to buckle).
     double defaultLength_mm;
     double defaultLengthInDiameters;  // > 0: the length is this many diameters
+    double studySpan_mm;              // on supports: the study's span (three-point bending 50 mm), else 0
     // The column names a lab's curve CSV may give each axis (lower case,
     // without the unit), in order of preference (core/CurveCsv).
     std::vector<std::string> xColumns, yColumns;
 };
 
 const TestKindTraits& traitsOf(TestKind kind);
+// The study's specimen (DESIGN.md section 1), for every default that needs
+// one: its 70 mm length and its 50 mm three-point span, in metres.
+double studyLength_m();
+double studySpan_m();
 // Every kind, in the order the GUI lists them.
 const std::vector<TestKind>& allTestKinds();
 // "tension, torsion, bending or compression": for error messages.

@@ -16,8 +16,9 @@
 
 #include "core/Curve.h"
 #include "core/Feedback.h"
-#include "core/TestRecord.h"
 #include "core/Specimen.h"
+#include "core/TestKindTraits.h"
+#include "core/TestRecord.h"
 #include "sim/DemWorld.h"
 #include "sim/QuasiStaticCheck.h"
 #include "sim/SpecimenBuilder.h"
@@ -29,7 +30,7 @@ struct VirtualTestOptions {
     TestKind kind = TestKind::Bending;
     double labRate = 0.0;  // m/s (tension, bending) or rad/s (torsion); 0 = the study's speed
     TwistDirection direction = TwistDirection::Left;
-    double span_m = 0.050;
+    double span_m = studySpan_m();
     double endDisplacement = 0.0;  // m or rad; 0 = the study's (core/TestKindTraits)
     double speedup = 1000.0;       // simulated speed / lab speed
     double clampLength_m = 0.010;  // gripped length at each end (tension, torsion)

@@ -30,7 +30,7 @@ struct SimulateOptions {
     double length_mm = 0.0;  // 0: the test's own specimen (core/TestKindTraits)
     double resolution_mm = 0.0;
     double speed = 0.0;
-    double span_mm = LabSimulationRequest::kDefaultSpan_mm;
+    double span_mm = LabSimulationRequest{}.span_mm;
     double grip_mm = 0.0;  // 0 = a seventh of the length, at most 10 mm
     double end = 0.0;
     std::string direction = "left";

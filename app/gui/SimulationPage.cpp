@@ -161,7 +161,7 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     // 0 stands for the test's own specimen, as `petiolab simulate` without --length-mm.
     length_->setSpecialValueText(tr("the test's own (70 mm; compression two diameters)"));
     length_->setValue(0.0);
-    span_->setValue(LabSimulationRequest::kDefaultSpan_mm);
+    span_->setValue(LabSimulationRequest{}.span_mm);
     grip_->setSpecialValueText(tr("a seventh of the length, at most 10 mm"));
     grip_->setToolTip(tr("Length held in each grip (tension, torsion): the free length is the rest"));
     radius_->setValue(LabSimulationRequest::kDefaultRadius_mm);

@@ -25,7 +25,6 @@ struct LabSimulationRequest {
     // equivalent radius is about 3.4 mm); calibration uses it too when a study
     // has no section record.
     static constexpr double kDefaultRadius_mm = 3.5;
-    static constexpr double kDefaultSpan_mm = 50.0;    // the study's three-point span
 
     TestKind test = TestKind::Bending;
     ParameterSet parameters;
@@ -34,7 +33,7 @@ struct LabSimulationRequest {
     std::vector<std::pair<double, double>> sectionPolygon_m;  // (y, z) around the centroid
     std::string sectionLabel;  // where the polygon came from, said in the results
     double length_mm = 0.0;  // 0: the test's own (core/TestKindTraits: 70 mm, compression L/D = 2)
-    double span_mm = kDefaultSpan_mm;  // bending
+    double span_mm = studySpan_m() * 1e3;  // bending: the study's (core/TestKindTraits)
     double grip_mm = 0.0;  // gripped tests: held in each grip; 0: a seventh of the length, at most 10 mm
     // The loading, in the lab's units: any core/Units spelling of a speed
     // (mm/s, mm/min) or, for torsion, of an angular speed (°/min, rpm).
