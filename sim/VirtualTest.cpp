@@ -6,7 +6,6 @@
 
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
-#include "core/Units.h"
 
 namespace petiolab::sim {
 

@@ -141,7 +141,8 @@ SimulationPage::SimulationPage(StudyDocument& doc, JobManager& jobs, QWidget* pa
     if (presets_.empty()) presets_.push_back(sim::ModelParameters{}.toParameterSet("built-in defaults"));
     for (const auto& p : presets_) preset_->addItem(QString::fromStdString(p.name));
     // Every registered test; the item data is its name (parseTestKind).
-    for (const TestKind k : allTestKinds()) test_->addItem(tr(traitsOf(k).title), QString::fromUtf8(traitsOf(k).name));
+    for (const TestKind k : allTestKinds())
+        test_->addItem(QString::fromUtf8(traitsOf(k).title), QString::fromUtf8(traitsOf(k).name));
     test_->setCurrentIndex(test_->findData(QString::fromUtf8(traitsOf(TestKind::Bending).name)));
     direction_->addItems({tr("left-handed"), tr("right-handed")});
     specimen_->addItem(tr("circle of the radius below"));

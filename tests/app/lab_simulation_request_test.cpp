@@ -82,3 +82,30 @@ TEST(LabSimulationRequest, InconsistentSpecimensAreRefusedBeforeAnyRun) {
     t.grip_mm = 2.0;
     EXPECT_DOUBLE_EQ(assembleRun(t).protocol.grip_m, 2e-3);
 }
+
+// Compression without a length: a cylinder two diameters long (L/D = 2) of the
+// circle, or of the polygon's equal-area circle: a 4 mm square has
+// r = sqrt(16 / pi) mm, so L = 4 r = 9.027 mm. The study's 3 mm/min and 5 mm.
+TEST(LabSimulationRequest, CompressionDefaultsToAShortCylinderAtTheStudysSpeed) {
+    LabSimulationRequest q;
+    q.test = TestKind::Compression;
+    q.radius_mm = 2.0;
+    AssembledRun a = assembleRun(q);
+    EXPECT_DOUBLE_EQ(a.geometry.length_m, 8e-3);
+    q.speed = 3.0;  // in the study's unit for compression, mm/min
+    q.end = 5.0;
+    a = assembleRun(q);
+    EXPECT_DOUBLE_EQ(a.protocol.rateSi, 3e-3 / 60.0);
+    EXPECT_DOUBLE_EQ(a.protocol.endDisplacement, 5e-3);
+    EXPECT_EQ(a.protocol.direction, TwistDirection::None);
+    q.radius_mm = 0.0;
+    q.sectionPolygon_m = {{-2e-3, -2e-3}, {2e-3, -2e-3}, {2e-3, 2e-3}, {-2e-3, 2e-3}};
+    a = assembleRun(q);
+    EXPECT_NEAR(a.geometry.length_m, 4.0 * std::sqrt(16.0 / std::numbers::pi) * 1e-3, 1e-15);
+    q.length_mm = 12.0;  // given: as given
+    EXPECT_DOUBLE_EQ(assembleRun(q).geometry.length_m, 12e-3);
+    // The other tests keep the study's 70 mm petiole.
+    LabSimulationRequest t;
+    t.test = TestKind::Tension;
+    EXPECT_DOUBLE_EQ(assembleRun(t).geometry.length_m, 70e-3);
+}
