@@ -128,7 +128,9 @@ std::string GapCell::gapUnit() const {
     return contrast == "moisture_trend" ? base + " per % moisture" : base;
 }
 
-GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& options) {
+namespace {
+
+void checkSamples(const std::vector<GapSample>& samples, const GapMapOptions& options) {
     if (!(options.falseDiscoveryRate > 0 && options.falseDiscoveryRate < 1))
         throw Error("gap map: the false discovery rate must lie in (0, 1)");
     for (const auto& s : samples)
@@ -136,8 +138,10 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
             for (double v : *values)
                 if (!std::isfinite(v))
                     throw Error("gap map: " + s.group.label() + " " + s.feature + " holds a value that is not finite");
+}
 
-    // The scale of each kind x feature: log when every value is positive.
+// The scale of each kind x feature: log when every value is positive.
+std::map<std::string, bool> logScales(const std::vector<GapSample>& samples) {
     std::map<std::string, bool> logScale;
     for (const auto& s : samples) {
         auto [it, fresh] = logScale.emplace(kindFeature(s), s.phase != "toe");
@@ -146,6 +150,10 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
             for (double v : *values)
                 if (!(v > 0)) it->second = false;
     }
+    return logScale;
+}
+
+std::vector<Scaled> onTheirScales(const std::vector<GapSample>& samples, const std::map<std::string, bool>& logScale) {
     std::vector<Scaled> scaled;
     for (const auto& s : samples) {
         const bool log = logScale.at(kindFeature(s));
@@ -156,10 +164,13 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
         };
         scaled.push_back({&s, moments(onScale(s.lab)), moments(onScale(s.model))});
     }
+    return scaled;
+}
 
-    // Scatter pooled within the groups of each kind x feature.
-    GapMap map;
-    map.falseDiscoveryRate = options.falseDiscoveryRate;
+// Scatter pooled within the groups of each kind x feature, in the order the
+// kinds x features first appear (map.scatter).
+std::map<std::string, PooledScatter> pooledScatter(const std::vector<Scaled>& scaled,
+                                                   const std::map<std::string, bool>& logScale, GapMap& map) {
     std::map<std::string, PooledScatter> pooled;
     std::vector<std::string> order;
     for (const auto& sc : scaled) {
@@ -186,9 +197,13 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
         p.modelSd = p.modelDf > 0 ? std::sqrt(p.modelSd / p.modelDf) : kNaN;
     }
     for (const auto& key : order) map.scatter.push_back(pooled.at(key));
-    auto variance = [](double sd, double df) { return df > 0 ? sd * sd : 0.0; };
+    return pooled;
+}
 
-    // The group cells.
+double variance(double sd, double df) { return df > 0 ? sd * sd : 0.0; }
+
+// One cell per group: the model's mean against the lab's.
+void addGroupCells(const std::vector<Scaled>& scaled, const std::map<std::string, PooledScatter>& pooled, GapMap& map) {
     for (const auto& sc : scaled) {
         const PooledScatter& p = pooled.at(kindFeature(*sc.sample));
         GapCell c = cellOf(*sc.sample, p);
@@ -211,104 +226,115 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
         }
         map.cells.push_back(c);
     }
+}
 
-    // Contrast of two groups (a - b on the scale): left against right, fast
-    // against slow.
-    auto pairCell = [&](const Scaled& a, const Scaled& b, const std::string& contrast) {
-        const PooledScatter& p = pooled.at(kindFeature(*a.sample));
-        GapCell c = cellOf(*a.sample, p);
-        c.contrast = contrast;
-        if (contrast == "left_vs_right") c.group.direction = a.sample->group.direction + " vs " + b.sample->group.direction;
-        else c.group.speed = a.sample->group.speed + " vs " + b.sample->group.speed;
-        c.labCount = a.lab.n + b.lab.n;
-        c.modelCount = a.model.n + b.model.n;
-        c.labMean = a.lab.mean - b.lab.mean;
-        c.modelMean = a.model.mean - b.model.mean;
+// Contrast of two groups (a - b on the scale): left against right, fast
+// against slow.
+void addPairCell(const Scaled& a, const Scaled& b, const std::string& contrast,
+                 const std::map<std::string, PooledScatter>& pooled, GapMap& map) {
+    const PooledScatter& p = pooled.at(kindFeature(*a.sample));
+    GapCell c = cellOf(*a.sample, p);
+    c.contrast = contrast;
+    if (contrast == "left_vs_right") c.group.direction = a.sample->group.direction + " vs " + b.sample->group.direction;
+    else c.group.speed = a.sample->group.speed + " vs " + b.sample->group.speed;
+    c.labCount = a.lab.n + b.lab.n;
+    c.modelCount = a.model.n + b.model.n;
+    c.labMean = a.lab.mean - b.lab.mean;
+    c.modelMean = a.model.mean - b.model.mean;
+    c.modelOnScale = c.modelMean;
+    c.gap = c.modelMean - c.labMean;
+    c.gapPercent = kNaN;
+    welchTest(c, variance(p.labSd, p.labDf) * (1.0 / a.lab.n + 1.0 / b.lab.n), p.labDf,
+              variance(p.modelSd, p.modelDf) * (1.0 / a.model.n + 1.0 / b.model.n), p.modelDf);
+    map.cells.push_back(c);
+}
+
+bool usable(const Scaled& s) { return s.lab.n > 0 && s.model.n > 0; }
+
+void addDirectionContrasts(const std::vector<Scaled>& scaled, const std::map<std::string, PooledScatter>& pooled,
+                           GapMap& map) {
+    std::map<std::string, std::vector<const Scaled*>> byDirection;
+    for (const auto& sc : scaled)
+        if (usable(sc) && !sc.sample->group.direction.empty()) byDirection[keyWithout(*sc.sample, "direction")].push_back(&sc);
+    for (const auto& [key, group] : byDirection) {
+        const Scaled *left = nullptr, *right = nullptr;
+        for (const Scaled* s : group) (s->sample->group.direction == "left" ? left : right) = s;
+        if (left && right && left != right) addPairCell(*left, *right, "left_vs_right", pooled, map);
+    }
+}
+
+void addSpeedContrasts(const std::vector<Scaled>& scaled, const std::map<std::string, PooledScatter>& pooled,
+                       GapMap& map) {
+    std::map<std::string, std::vector<const Scaled*>> bySpeed;
+    for (const auto& sc : scaled)
+        if (usable(sc) && sc.sample->group.speedSi > 0) bySpeed[keyWithout(*sc.sample, "speed")].push_back(&sc);
+    for (auto& [key, group] : bySpeed) {
+        const auto [slow, fast] = std::minmax_element(group.begin(), group.end(), [](const Scaled* a, const Scaled* b) {
+            return a->sample->group.speedSi < b->sample->group.speedSi;
+        });
+        if ((*fast)->sample->group.speedSi > (*slow)->sample->group.speedSi)
+            addPairCell(**fast, **slow, "fast_vs_slow", pooled, map);
+    }
+}
+
+// The least-squares slope over the tests (or seeds) of the moisture groups,
+// every one at its group's moisture content (`sxx` its Sxx).
+double moistureSlope(const std::vector<const Scaled*>& group, bool lab, double& sxx) {
+    double n = 0, mx = 0, my = 0;
+    for (const Scaled* s : group) {
+        const Moments& m = lab ? s->lab : s->model;
+        n += m.n;
+        mx += m.n * s->sample->group.moisturePct;
+        my += m.n * m.mean;
+    }
+    mx /= n;
+    my /= n;
+    double sxy = 0;
+    sxx = 0;
+    for (const Scaled* s : group) {
+        const Moments& m = lab ? s->lab : s->model;
+        const double dx = s->sample->group.moisturePct - mx;
+        sxx += m.n * dx * dx;
+        sxy += m.n * dx * (m.mean - my);
+    }
+    return sxy / sxx;
+}
+
+// The moisture trend of each kind x feature x other keys: the model's slope
+// against the lab's, its variance the pooled scatter over Sxx.
+void addMoistureTrends(const std::vector<Scaled>& scaled, const std::map<std::string, PooledScatter>& pooled,
+                       GapMap& map) {
+    std::map<std::string, std::vector<const Scaled*>> byMoisture;
+    for (const auto& sc : scaled)
+        if (usable(sc) && std::isfinite(sc.sample->group.moisturePct))
+            byMoisture[keyWithout(*sc.sample, "moisture")].push_back(&sc);
+    for (const auto& entry : byMoisture) {
+        const std::vector<const Scaled*>& group = entry.second;
+        std::set<double> levels;
+        for (const Scaled* s : group) levels.insert(s->sample->group.moisturePct);
+        if (levels.size() < 2) continue;
+        const PooledScatter& p = pooled.at(kindFeature(*group.front()->sample));
+        GapCell c = cellOf(*group.front()->sample, p);
+        c.contrast = "moisture_trend";
+        c.group.moistureGroup = "trend";
+        c.group.moisturePct = kNaN;
+        for (const Scaled* s : group) {
+            c.labCount += s->lab.n;
+            c.modelCount += s->model.n;
+        }
+        double sxxLab = 0, sxxModel = 0;
+        c.labMean = moistureSlope(group, true, sxxLab);
+        c.modelMean = moistureSlope(group, false, sxxModel);
         c.modelOnScale = c.modelMean;
         c.gap = c.modelMean - c.labMean;
         c.gapPercent = kNaN;
-        welchTest(c, variance(p.labSd, p.labDf) * (1.0 / a.lab.n + 1.0 / b.lab.n), p.labDf,
-                  variance(p.modelSd, p.modelDf) * (1.0 / a.model.n + 1.0 / b.model.n), p.modelDf);
+        welchTest(c, variance(p.labSd, p.labDf) / sxxLab, p.labDf, variance(p.modelSd, p.modelDf) / sxxModel, p.modelDf);
         map.cells.push_back(c);
-    };
-    auto usable = [](const Scaled& s) { return s.lab.n > 0 && s.model.n > 0; };
-    {
-        std::map<std::string, std::vector<const Scaled*>> byDirection;
-        for (const auto& sc : scaled)
-            if (usable(sc) && !sc.sample->group.direction.empty()) byDirection[keyWithout(*sc.sample, "direction")].push_back(&sc);
-        for (const auto& [key, group] : byDirection) {
-            const Scaled *left = nullptr, *right = nullptr;
-            for (const Scaled* s : group) (s->sample->group.direction == "left" ? left : right) = s;
-            if (left && right && left != right) pairCell(*left, *right, "left_vs_right");
-        }
     }
-    {
-        std::map<std::string, std::vector<const Scaled*>> bySpeed;
-        for (const auto& sc : scaled)
-            if (usable(sc) && sc.sample->group.speedSi > 0) bySpeed[keyWithout(*sc.sample, "speed")].push_back(&sc);
-        for (auto& [key, group] : bySpeed) {
-            const auto [slow, fast] = std::minmax_element(group.begin(), group.end(), [](const Scaled* a, const Scaled* b) {
-                return a->sample->group.speedSi < b->sample->group.speedSi;
-            });
-            if ((*fast)->sample->group.speedSi > (*slow)->sample->group.speedSi) pairCell(**fast, **slow, "fast_vs_slow");
-        }
-    }
-    {
-        // The least-squares slope over the tests (or seeds) of each moisture
-        // group, every one at its group's moisture content; its variance the
-        // pooled scatter over Sxx.
-        std::map<std::string, std::vector<const Scaled*>> byMoisture;
-        for (const auto& sc : scaled)
-            if (usable(sc) && std::isfinite(sc.sample->group.moisturePct))
-                byMoisture[keyWithout(*sc.sample, "moisture")].push_back(&sc);
-        for (const auto& entry : byMoisture) {
-            // A named reference, not a structured binding: C++20 lambdas may
-            // capture bindings, but Clang 14 (the fuzz build's compiler) refuses.
-            const std::vector<const Scaled*>& group = entry.second;
-            std::set<double> levels;
-            for (const Scaled* s : group) levels.insert(s->sample->group.moisturePct);
-            if (levels.size() < 2) continue;
-            auto slope = [&group](bool lab, double& sxx) {
-                double n = 0, mx = 0, my = 0;
-                for (const Scaled* s : group) {
-                    const Moments& m = lab ? s->lab : s->model;
-                    n += m.n;
-                    mx += m.n * s->sample->group.moisturePct;
-                    my += m.n * m.mean;
-                }
-                mx /= n;
-                my /= n;
-                double sxy = 0;
-                sxx = 0;
-                for (const Scaled* s : group) {
-                    const Moments& m = lab ? s->lab : s->model;
-                    const double dx = s->sample->group.moisturePct - mx;
-                    sxx += m.n * dx * dx;
-                    sxy += m.n * dx * (m.mean - my);
-                }
-                return sxy / sxx;
-            };
-            const PooledScatter& p = pooled.at(kindFeature(*group.front()->sample));
-            GapCell c = cellOf(*group.front()->sample, p);
-            c.contrast = "moisture_trend";
-            c.group.moistureGroup = "trend";
-            c.group.moisturePct = kNaN;
-            for (const Scaled* s : group) {
-                c.labCount += s->lab.n;
-                c.modelCount += s->model.n;
-            }
-            double sxxLab = 0, sxxModel = 0;
-            c.labMean = slope(true, sxxLab);
-            c.modelMean = slope(false, sxxModel);
-            c.modelOnScale = c.modelMean;
-            c.gap = c.modelMean - c.labMean;
-            c.gapPercent = kNaN;
-            welchTest(c, variance(p.labSd, p.labDf) / sxxLab, p.labDf, variance(p.modelSd, p.modelDf) / sxxModel,
-                      p.modelDf);
-            map.cells.push_back(c);
-        }
-    }
+}
 
+// Benjamini-Hochberg over every tested cell.
+void flagDiscrepancies(GapMap& map, const GapMapOptions& options) {
     std::vector<double> pv;
     for (const auto& c : map.cells) pv.push_back(c.p);
     const std::vector<double> q = benjaminiHochbergAdjusted(pv);
@@ -319,6 +345,22 @@ GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& o
         map.tested += std::isfinite(c.p) ? 1 : 0;
         map.discrepant += c.discrepant ? 1 : 0;
     }
+}
+
+}  // namespace
+
+GapMap buildGapMap(const std::vector<GapSample>& samples, const GapMapOptions& options) {
+    checkSamples(samples, options);
+    const std::map<std::string, bool> logScale = logScales(samples);
+    const std::vector<Scaled> scaled = onTheirScales(samples, logScale);
+    GapMap map;
+    map.falseDiscoveryRate = options.falseDiscoveryRate;
+    const std::map<std::string, PooledScatter> pooled = pooledScatter(scaled, logScale, map);
+    addGroupCells(scaled, pooled, map);
+    addDirectionContrasts(scaled, pooled, map);
+    addSpeedContrasts(scaled, pooled, map);
+    addMoistureTrends(scaled, pooled, map);
+    flagDiscrepancies(map, options);
     return map;
 }
 
