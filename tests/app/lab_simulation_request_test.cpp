@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "app/workflow/simulation/LabSimulationRequest.h"
 #include "core/Error.h"
+#include "core/Feedback.h"
+#include "fitting/calibration/LabFeatureSimulator.h"
+#include "sim/DemSimulator.h"
+#include "sim/ModelParameters.h"
 
 using namespace petiolab;
 using namespace petiolab::app;
@@ -108,4 +113,35 @@ TEST(LabSimulationRequest, CompressionDefaultsToAShortCylinderAtTheStudysSpeed) 
     LabSimulationRequest t;
     t.test = TestKind::Tension;
     EXPECT_DOUBLE_EQ(assembleRun(t).geometry.length_m, 70e-3);
+}
+
+// The CLI's path (runLabSimulation: runDemTest and the lab's curve analysis)
+// and calibration's (the SI request through DemSimulator and
+// LabFeatureSimulator) read one request alike: the same lab features, bit for
+// bit. A solver option that calibration's requests cannot carry is refused.
+TEST(LabSimulationRequest, CalibrationsPathGivesTheCliPathsLabFeatures) {
+    LabSimulationRequest q;
+    q.test = TestKind::Bending;
+    q.parameters = sim::loadPreset("study-calibrated");
+    q.radius_mm = 2.0;
+    q.length_mm = 20.0;
+    q.span_mm = 14.0;
+    q.end = 1.0;
+    q.settings.preset = "coarse";
+    NullFeedback fb;
+    const LabSimulationOutcome cli = runLabSimulation(q, fb);
+    ASSERT_TRUE(cli.lab.ok) << cli.lab.why;
+
+    const SimulationRequest request = simulationRequestOf(assembleRun(q));
+    EXPECT_EQ(request.protocol.extendUntilPeak, 1.0);  // a run of its own extent, as the CLI's
+    fitting::LabFeatureSimulator calibration(std::make_unique<sim::DemSimulator>());
+    const SimulationResult r = calibration.run(request, fb);
+    for (const auto& [name, value] : cli.lab.features) {
+        ASSERT_TRUE(r.features.count(name)) << name;
+        EXPECT_EQ(r.features.at(name), value) << name;
+    }
+    EXPECT_TRUE(r.curve.y == cli.report.test.curve.y);
+
+    q.settings.packing = "sc";
+    EXPECT_THROW(simulationRequestOf(assembleRun(q)), Error);
 }

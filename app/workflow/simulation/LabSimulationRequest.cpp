@@ -94,6 +94,27 @@ AssembledRun assembleRun(const LabSimulationRequest& q) {
     return a;
 }
 
+SimulationRequest simulationRequestOf(const AssembledRun& a) {
+    const sim::DemRunSettings defaults;
+    const sim::DemRunSettings& s = a.settings;
+    auto same = [](double x, double y) { return x == y; };
+    if (!same(s.diameter_m, defaults.diameter_m) || !same(s.speedup, defaults.speedup) ||
+        !same(s.loadingPeriods, defaults.loadingPeriods) || !same(s.massScale, defaults.massScale) ||
+        !same(s.rampFraction, defaults.rampFraction) || s.packing != defaults.packing ||
+        s.fixtures != defaults.fixtures || s.curvePoints != defaults.curvePoints ||
+        s.quasiStaticReruns != defaults.quasiStaticReruns)
+        throw Error("this run sets solver options (resolution, speed-up, mass scale, ramp, packing, fixtures or curve "
+                    "points) that a calibration's runs do not carry; give them through the parameter set instead");
+    SimulationRequest q;
+    q.parameters = a.parameters;
+    q.specimen = a.geometry;
+    q.protocol = a.protocol;
+    q.seed = s.seed;
+    q.threads = s.threads;
+    q.preset = s.preset;
+    return q;
+}
+
 LabSimulationOutcome runLabSimulation(const LabSimulationRequest& request, Feedback& feedback) {
     LabSimulationOutcome out;
     out.run = assembleRun(request);

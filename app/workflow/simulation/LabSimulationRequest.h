@@ -58,6 +58,12 @@ struct AssembledRun {
 // that leave no free length), before any solver work.
 AssembledRun assembleRun(const LabSimulationRequest& request);
 
+// The same run as core's SI request, what calibration and diagnosis hand a
+// Simulator (fitting's RunPool): sim::DemSimulator runs it with the solver
+// settings' defaults, so the settings other than preset, seed and threads
+// must be the defaults (throws Error naming one that is not).
+SimulationRequest simulationRequestOf(const AssembledRun& run);
+
 struct LabSimulationOutcome {
     AssembledRun run;
     sim::DemRunReport report;
