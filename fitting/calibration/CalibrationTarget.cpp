@@ -18,12 +18,15 @@ std::vector<CalibrationFactor> studyBondFactors(const std::vector<ParameterSpec>
         {R::BondRadiusScale, {1.0, 1.5}},
     };
     std::vector<CalibrationFactor> out;
-    for (const auto& [role, range] : table) {
-        const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.role == role; });
+    for (const auto& entry : table) {
+        // A named variable, not a structured binding: Clang 14 (the sanitizer
+        // and fuzz builds) refuses to capture a binding in a lambda.
+        const std::string role = entry.first;
+        const auto it = std::find_if(specs.begin(), specs.end(), [&role](const ParameterSpec& s) { return s.role == role; });
         if (it == specs.end())
-            throw Error(std::string("the study's ranges (Table 3) need a parameter of role '") + role +
+            throw Error("the study's ranges (Table 3) need a parameter of role '" + role +
                         "', which the simulator does not declare");
-        out.push_back({it->name, range.first, range.second});
+        out.push_back({it->name, entry.second.first, entry.second.second});
     }
     return out;
 }
