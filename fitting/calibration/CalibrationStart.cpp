@@ -25,25 +25,35 @@ CalibrationFactor around(const std::string& name, double value, double factor) {
     return {name, value / factor, value * factor, true};
 }
 
-}  // namespace
+// The tests of each kind among the measured ones.
+struct MeasuredKinds {
+    const MeasuredMechanics* tension;
+    const MeasuredMechanics* bending;
+    const MeasuredMechanics* torsion;
+    const MeasuredMechanics* compression;
+};
 
-CalibrationStart startFromData(const EffectivePropertyMap& map, const CalibrationStartParams& p) {
+MeasuredKinds kindsOf(const CalibrationStartParams& p) {
+    return {find(p.tests, TestKind::Tension), find(p.tests, TestKind::Bending), find(p.tests, TestKind::Torsion),
+            find(p.tests, TestKind::Compression)};
+}
+
+// E and G of the measured slopes, and the bond stiffnesses and the contact
+// modulus that give them in this packing.
+void startStiffnesses(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
     const BondParameterNames& n = p.names;
-    if (!(p.particleDiameter_m > 0.0)) throw Error("calibration start: no particle size");
-    CalibrationStart s;
-    s.start = p.base;
-    s.start.values[n.particleDiameter] = p.particleDiameter_m;
     const double nu = map.poisson;
-    const MeasuredMechanics* tension = find(p.tests, TestKind::Tension);
-    const MeasuredMechanics* bending = find(p.tests, TestKind::Bending);
-    const MeasuredMechanics* torsion = find(p.tests, TestKind::Torsion);
+    const MeasuredKinds kinds = kindsOf(p);
+    const MeasuredMechanics* tension = kinds.tension;
+    const MeasuredMechanics* bending = kinds.bending;
+    const MeasuredMechanics* torsion = kinds.torsion;
+    const MeasuredMechanics* compression = kinds.compression;
 
     // Moduli through beam and shaft theory.
     std::optional<double> Et, Eb, G;
     double rt = 0, rb = 0;
     // Compression measures the same E as tension (F = E A delta / L): used when
     // the study has no tension slope.
-    const MeasuredMechanics* compression = find(p.tests, TestKind::Compression);
     const MeasuredMechanics* axial = tension && tension->slope ? tension : compression;
     const char* axialName = axial == tension ? "tension" : "compression";
     if (axial && axial->slope) {
@@ -94,6 +104,16 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     const double E = s.youngs_Pa > 0 ? s.youngs_Pa : map.e(map.alpha1) * p.base.get(n.normalStiffness) * d;
     s.start.values[n.contactShearModulus] = map.kappa * E / (2.0 * (1.0 + nu));
 
+}
+
+// The tensile and shear strengths of the measured peaks, and the bond
+// strengths that give them in this packing.
+void startStrengths(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
+    const BondParameterNames& n = p.names;
+    const MeasuredKinds kinds = kindsOf(p);
+    const MeasuredMechanics* tension = kinds.tension;
+    const MeasuredMechanics* bending = kinds.bending;
+    const MeasuredMechanics* torsion = kinds.torsion;
     // Strengths.
     std::optional<double> sigT, mor, tau;
     if (tension && tension->peak) sigT = *tension->peak / tension->geometry.area_m2;
@@ -141,14 +161,23 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     } else {
         s.notes.push_back("no peak among the tests: the strengths start at the base values");
     }
+}
 
+// The ranges: a factor around the start.
+void startRanges(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
+    const BondParameterNames& n = p.names;
+    const MeasuredKinds kinds = kindsOf(p);
+    const MeasuredMechanics* tension = kinds.tension;
+    const MeasuredMechanics* bending = kinds.bending;
+    const MeasuredMechanics* torsion = kinds.torsion;
+    const MeasuredMechanics* compression = kinds.compression;
     for (const char* name : {n.normalStiffness.c_str(), n.shearStiffness.c_str()})
         s.stiffnessFactors.push_back(around(name, s.start.get(name), p.stiffnessRangeFactor));
     // The contact modulus moves only bending (the indentation at its supports
     // and indenter): a factor only when a bending slope must agree with
     // another test's; otherwise it stays at kappa E, and says so.
     const bool bendingSlope = bending && bending->slope;
-    if (bendingSlope && ((tension && tension->slope) || (torsion && torsion->slope)))
+    if (bendingSlope && ((tension && tension->slope) || (compression && compression->slope) || (torsion && torsion->slope)))
         // Twice as wide (on the log scale): its effect on bending is weaker and
         // changes sign (dented supports against a stiffened compressed side).
         s.stiffnessFactors.push_back(around(n.contactShearModulus, s.start.get(n.contactShearModulus),
@@ -158,6 +187,19 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
                           " x E: no bending slope to weigh against another test's");
     for (const char* name : {n.normalStrength.c_str(), n.shearStrength.c_str()})
         s.strengthFactors.push_back(around(name, s.start.get(name), p.strengthRangeFactor));
+}
+
+}  // namespace
+
+CalibrationStart startFromData(const EffectivePropertyMap& map, const CalibrationStartParams& p) {
+    const BondParameterNames& n = p.names;
+    if (!(p.particleDiameter_m > 0.0)) throw Error("calibration start: no particle size");
+    CalibrationStart s;
+    s.start = p.base;
+    s.start.values[n.particleDiameter] = p.particleDiameter_m;
+    startStiffnesses(map, p, s);
+    startStrengths(map, p, s);
+    startRanges(map, p, s);
     return s;
 }
 
