@@ -61,10 +61,23 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
     if (n == 0) return results;
     feedback.throwIfCancelled();
 
+    const Plan p = plan(requests, results, feedback);
+    stats_.identical += static_cast<int>(p.copies.size());
+    if (!p.todo.empty()) simulate(requests, p, results, feedback);
+    for (const auto& [i, from] : p.copies) results[i] = results[from];
+    feedback.setProgress(1.0);
+    return results;
+}
+
+RunPool::Plan RunPool::plan(const std::vector<SimulationRequest>& requests, std::vector<SimulationResult>& results,
+                            Feedback& feedback) {
+    const int n = static_cast<int>(requests.size());
+    Plan p;
+    std::vector<std::string>& keys = p.keys;
+    std::vector<int>& todo = p.todo;
+    std::vector<std::pair<int, int>>& copies = p.copies;
+    keys.resize(n);
     const std::string version = simulator_.version();
-    std::vector<std::string> keys(n);
-    std::vector<int> todo;
-    std::vector<std::pair<int, int>> copies;  // (i, the earlier request it is identical to)
     std::map<std::string, int> firstWithKey;
     for (int i = 0; i < n; ++i) {
         if (simulator_.dependsOnSeed(requests[i])) {
@@ -92,17 +105,15 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
         }
         todo.push_back(i);
     }
-    const int cachedHere = n - static_cast<int>(todo.size());
-    stats_.identical += static_cast<int>(copies.size());
-    auto fillCopies = [&] {
-        for (const auto& [i, from] : copies) results[i] = results[from];
-    };
-    if (todo.empty()) {
-        fillCopies();
-        feedback.setProgress(1.0);
-        return results;
-    }
+    return p;
+}
 
+void RunPool::simulate(const std::vector<SimulationRequest>& requests, const Plan& plan,
+                       std::vector<SimulationResult>& results, Feedback& feedback) {
+    const int n = static_cast<int>(requests.size());
+    const std::vector<std::string>& keys = plan.keys;
+    const std::vector<int>& todo = plan.todo;
+    const int cachedHere = n - static_cast<int>(todo.size());
     const int jobs = jobsFor(static_cast<int>(todo.size()));
     const int threads = threadsPerRun(jobs);
 
@@ -183,9 +194,6 @@ std::vector<SimulationResult> RunPool::run(const std::vector<SimulationRequest>&
 
     if (feedback.isCancelled()) throw CancelledError();
     if (firstError) std::rethrow_exception(firstError);
-    fillCopies();
-    feedback.setProgress(1.0);
-    return results;
 }
 
 }  // namespace petiolab::fitting

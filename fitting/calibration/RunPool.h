@@ -51,6 +51,18 @@ public:
     Simulator& simulator() { return simulator_; }
 
 private:
+    // Which requests need a run: the others come from the cache (filled into
+    // `results`) or repeat an earlier request of the same call.
+    struct Plan {
+        std::vector<std::string> keys;            // every request's cache key
+        std::vector<int> todo;                    // to simulate, in order
+        std::vector<std::pair<int, int>> copies;  // (i, the earlier request it is identical to)
+    };
+    Plan plan(const std::vector<SimulationRequest>& requests, std::vector<SimulationResult>& results, Feedback& feedback);
+    // Runs plan.todo on the workers, cancellable, with progress over all n.
+    void simulate(const std::vector<SimulationRequest>& requests, const Plan& plan, std::vector<SimulationResult>& results,
+                  Feedback& feedback);
+
     Simulator& simulator_;
     RunPoolOptions options_;
     SimulatorFactory factory_;
