@@ -93,6 +93,117 @@ std::map<std::string, double> continuumTruthFeatures(const ContinuumTruthParamet
     return {{"slope_N_per_mm", m.slope}, {"peak_force_N", m.peak}, {"displacement_at_peak_mm", m.peak / m.slope}};
 }
 
+namespace {
+
+// One test of the truth study: its specimen drawn from the scatter, its
+// mechanics (with the effect, if any), its sampled curve and its record.
+void addTruthTest(const ContinuumTruthParameters& p, TestKind kind, const std::string& group, double groupPosition,
+                  TwistDirection dir, int rep, std::uint64_t index, ContinuumTruthStudy& out, json& tests) {
+    Study& study = out.study;
+    SampleRandom rnd = SampleRandom::stream(p.seed, index);
+    const double r = p.radius_mm * rnd.lognormalFactor(p.radiusScatterCv);
+    const double E = p.youngs_MPa * rnd.lognormalFactor(p.modulusScatterCv);
+    const double sigma = p.tensileStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
+    const double tau = p.shearStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
+    Mechanics m = mechanicsOf(p, kind, r, E, sigma, tau);
+    const bool torsion = kind == TestKind::Torsion;
+    const double speedFactor =
+        kind == TestKind::Tension ? p.tensionSpeedFactors[static_cast<std::size_t>(rep - 1) % p.tensionSpeedFactors.size()] : 1.0;
+    const double xRate = kind == TestKind::Tension   ? p.tensionRate_mm_per_s * speedFactor
+                         : kind == TestKind::Bending ? p.bendingRate_mm_per_s
+                                                     : p.torsionRate_deg_per_min / 60.0;
+    TruthTestConditions conditions;
+    conditions.kind = kind;
+    conditions.direction = dir;
+    conditions.groupPosition = groupPosition;
+    conditions.strainRate_per_s = strainRateOf(p, kind, xRate);
+    conditions.freeLengthFraction = (p.length_mm - 2.0 * p.grip_mm) / p.length_mm;
+    conditions.spanFraction = p.span_mm / p.length_mm;
+    const TruthAdjustment adjust = truthAdjustment(p.effect, conditions);
+    m.slope *= adjust.slopeFactor;
+    m.peak *= adjust.peakFactor;
+    if (adjust.gripShare > 0.0) {
+        // The grips are the lab's, not the specimen's: one compliance per
+        // kind, the share m of the nominal specimen's stiffness.
+        const double nominal = mechanicsOf(p, kind, p.radius_mm, p.youngs_MPa, p.tensileStrength_MPa,
+                                           p.shearStrength_MPa).slope * adjust.slopeFactor;
+        const double compliance = adjust.gripShare / ((1.0 - adjust.gripShare) * nominal);
+        m.slope = 1.0 / (1.0 / m.slope + compliance);
+    }
+    Specimen s;
+    const char* tag = kind == TestKind::Tension ? "T" : kind == TestKind::Bending ? "B" : dir == TwistDirection::Left ? "L" : "R";
+    s.id = "spec-" + group + "-" + tag + "-" + std::to_string(rep);
+    s.part = "whole";
+    s.moistureGroup = group;
+    s.moisturePct = 60.0 + 20.0 * groupPosition;
+    s.direction = dir;
+    s.length_m = p.length_mm * 1e-3;
+    SampleCurveShape shape;
+    shape.slope = torsion ? m.slope * kPi / 180.0 : m.slope;  // per degree for torsion
+    shape.peak = m.peak;
+    shape.linearFraction = std::max(0.3, rnd.uniform(0.9, 0.95) - adjust.linearFractionShift);  // brittle: linear nearly to the peak
+    shape.saturationUnits = rnd.uniform(1.0, 1.5);
+    shape.sharpDrop = !adjust.gradualDrop;
+    shape.toe = adjust.toeOfPeakPosition * m.peak / shape.slope;
+    const double rateHz = kind == TestKind::Bending ? pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300)
+                                                    : pickSampleRate(shape.peakPosition(), xRate, {10, 20, 25, 50}, 300);
+    SampledCurve curve = sampleCurve(shape, xRate, rateHz, p.noiseFraction * m.peak, torsion ? 3 : 4, 4, rnd);
+    if (torsion && dir == TwistDirection::Left)
+        for (std::size_t i = 0; i < curve.x.size(); ++i) {
+            curve.x[i] = 0.0 - curve.x[i];
+            curve.y[i] = 0.0 - curve.y[i];
+        }
+    TestRecord t;
+    t.id = s.id + "-" + toString(kind);
+    t.specimenId = s.id;
+    t.kind = kind;
+    t.curveFile = "curves/" + t.id + ".csv";
+    t.rateSi = torsion ? p.torsionRate_deg_per_min / 60.0 * kPi / 180.0 : xRate * 1e-3;
+    if (kind == TestKind::Bending) t.span_m = p.span_mm * 1e-3;
+    else t.grip_m = p.grip_mm * 1e-3;
+    tests.push_back({{"test_id", t.id},
+                     {"speed_factor", speedFactor},
+                     {"effect_slope_factor", adjust.slopeFactor},
+                     {"effect_peak_factor", adjust.peakFactor},
+                     {"kind", toString(kind)},
+                     {"moisture_group", group},
+                     {"direction", toString(dir)},
+                     {"radius_mm", r},
+                     {"E_MPa", E},
+                     {"tensile_strength_MPa", sigma},
+                     {"shear_strength_MPa", tau},
+                     {torsion ? "slope_Nmm_per_rad" : "slope_N_per_mm", m.slope},
+                     {torsion ? "peak_torque_Nmm" : "peak_force_N", m.peak},
+                     {torsion ? "angle_at_peak_deg" : "displacement_at_peak_mm", shape.peakPosition()}});
+    study.specimens.push_back(s);
+    study.tests.push_back(t);
+    out.curves.push_back(std::move(curve));
+}
+
+// What the study was made from, for the checks that read it.
+json groundTruthJson(const ContinuumTruthParameters& p, const json& tests) {
+    return {
+        {"generator", "continuum truth (app/workflow/sample/ContinuumTruthStudy.h)"},
+        {"seed", p.seed},
+        {"formulas",
+         {{"tension", "k = E A / L_g, F_max = sigma_t A"},
+          {"bending", "1/k = S^3/(48 E I) + S/(4 kappa G A), kappa = 6(1+nu)/(7+6nu); F_max = 4 sigma_t I/(r S)"},
+          {"torsion", "b = G J / L_g, T_max = tau_s J / r, G = E/2(1+nu)"},
+          {"L_g", "length - 2 grip"}}},
+        {"parameters",
+         {{"radius_mm", p.radius_mm}, {"length_mm", p.length_mm}, {"E_MPa", p.youngs_MPa}, {"poisson", p.poisson},
+          {"tensile_strength_MPa", p.tensileStrength_MPa}, {"shear_strength_MPa", p.shearStrength_MPa},
+          {"span_mm", p.span_mm}, {"grip_mm", p.grip_mm}, {"modulus_scatter_cv", p.modulusScatterCv},
+          {"strength_scatter_cv", p.strengthScatterCv}, {"radius_scatter_cv", p.radiusScatterCv},
+          {"noise_fraction", p.noiseFraction}, {"tension_speed_factors", p.tensionSpeedFactors}}},
+        {"effect", {{"name", p.effect.name}, {"magnitude", p.effect.magnitude},
+                    {"meaning", p.effect.name == "none" ? "" : continuumTruthEffectRange(p.effect.name).meaning},
+                    {"model", "app/workflow/sample/ContinuumTruthEffect.h"}}},
+        {"tests", tests}};
+}
+
+}  // namespace
+
 ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& p, Feedback& feedback) {
     check(p);
     ContinuumTruthStudy out;
@@ -105,84 +216,7 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
     const int total = perGroup * static_cast<int>(p.moistureGroups.size());
     const double groupCount = static_cast<double>(p.moistureGroups.size());
     auto add = [&](TestKind kind, const std::string& group, double groupPosition, TwistDirection dir, int rep) {
-        SampleRandom rnd = SampleRandom::stream(p.seed, index++);
-        const double r = p.radius_mm * rnd.lognormalFactor(p.radiusScatterCv);
-        const double E = p.youngs_MPa * rnd.lognormalFactor(p.modulusScatterCv);
-        const double sigma = p.tensileStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
-        const double tau = p.shearStrength_MPa * rnd.lognormalFactor(p.strengthScatterCv);
-        Mechanics m = mechanicsOf(p, kind, r, E, sigma, tau);
-        const bool torsion = kind == TestKind::Torsion;
-        const double speedFactor =
-            kind == TestKind::Tension ? p.tensionSpeedFactors[static_cast<std::size_t>(rep - 1) % p.tensionSpeedFactors.size()] : 1.0;
-        const double xRate = kind == TestKind::Tension   ? p.tensionRate_mm_per_s * speedFactor
-                             : kind == TestKind::Bending ? p.bendingRate_mm_per_s
-                                                         : p.torsionRate_deg_per_min / 60.0;
-        TruthTestConditions conditions;
-        conditions.kind = kind;
-        conditions.direction = dir;
-        conditions.groupPosition = groupPosition;
-        conditions.strainRate_per_s = strainRateOf(p, kind, xRate);
-        conditions.freeLengthFraction = (p.length_mm - 2.0 * p.grip_mm) / p.length_mm;
-        conditions.spanFraction = p.span_mm / p.length_mm;
-        const TruthAdjustment adjust = truthAdjustment(p.effect, conditions);
-        m.slope *= adjust.slopeFactor;
-        m.peak *= adjust.peakFactor;
-        if (adjust.gripShare > 0.0) {
-            // The grips are the lab's, not the specimen's: one compliance per
-            // kind, the share m of the nominal specimen's stiffness.
-            const double nominal = mechanicsOf(p, kind, p.radius_mm, p.youngs_MPa, p.tensileStrength_MPa,
-                                               p.shearStrength_MPa).slope * adjust.slopeFactor;
-            const double compliance = adjust.gripShare / ((1.0 - adjust.gripShare) * nominal);
-            m.slope = 1.0 / (1.0 / m.slope + compliance);
-        }
-        Specimen s;
-        const char* tag = kind == TestKind::Tension ? "T" : kind == TestKind::Bending ? "B" : dir == TwistDirection::Left ? "L" : "R";
-        s.id = "spec-" + group + "-" + tag + "-" + std::to_string(rep);
-        s.part = "whole";
-        s.moistureGroup = group;
-        s.moisturePct = 60.0 + 20.0 * groupPosition;
-        s.direction = dir;
-        s.length_m = p.length_mm * 1e-3;
-        SampleCurveShape shape;
-        shape.slope = torsion ? m.slope * kPi / 180.0 : m.slope;  // per degree for torsion
-        shape.peak = m.peak;
-        shape.linearFraction = std::max(0.3, rnd.uniform(0.9, 0.95) - adjust.linearFractionShift);  // brittle: linear nearly to the peak
-        shape.saturationUnits = rnd.uniform(1.0, 1.5);
-        shape.sharpDrop = !adjust.gradualDrop;
-        shape.toe = adjust.toeOfPeakPosition * m.peak / shape.slope;
-        const double rateHz = kind == TestKind::Bending ? pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300)
-                                                        : pickSampleRate(shape.peakPosition(), xRate, {10, 20, 25, 50}, 300);
-        SampledCurve curve = sampleCurve(shape, xRate, rateHz, p.noiseFraction * m.peak, torsion ? 3 : 4, 4, rnd);
-        if (torsion && dir == TwistDirection::Left)
-            for (std::size_t i = 0; i < curve.x.size(); ++i) {
-                curve.x[i] = 0.0 - curve.x[i];
-                curve.y[i] = 0.0 - curve.y[i];
-            }
-        TestRecord t;
-        t.id = s.id + "-" + toString(kind);
-        t.specimenId = s.id;
-        t.kind = kind;
-        t.curveFile = "curves/" + t.id + ".csv";
-        t.rateSi = torsion ? p.torsionRate_deg_per_min / 60.0 * kPi / 180.0 : xRate * 1e-3;
-        if (kind == TestKind::Bending) t.span_m = p.span_mm * 1e-3;
-        else t.grip_m = p.grip_mm * 1e-3;
-        tests.push_back({{"test_id", t.id},
-                         {"speed_factor", speedFactor},
-                         {"effect_slope_factor", adjust.slopeFactor},
-                         {"effect_peak_factor", adjust.peakFactor},
-                         {"kind", toString(kind)},
-                         {"moisture_group", group},
-                         {"direction", toString(dir)},
-                         {"radius_mm", r},
-                         {"E_MPa", E},
-                         {"tensile_strength_MPa", sigma},
-                         {"shear_strength_MPa", tau},
-                         {torsion ? "slope_Nmm_per_rad" : "slope_N_per_mm", m.slope},
-                         {torsion ? "peak_torque_Nmm" : "peak_force_N", m.peak},
-                         {torsion ? "angle_at_peak_deg" : "displacement_at_peak_mm", shape.peakPosition()}});
-        study.specimens.push_back(s);
-        study.tests.push_back(t);
-        out.curves.push_back(std::move(curve));
+        addTruthTest(p, kind, group, groupPosition, dir, rep, index++, out, tests);
         feedback.setProgress(static_cast<double>(study.tests.size()) / total);
     };
     for (std::size_t gi = 0; gi < p.moistureGroups.size(); ++gi) {
@@ -201,24 +235,7 @@ ContinuumTruthStudy generateContinuumTruthStudy(const ContinuumTruthParameters& 
         im.file = "images/section.png";
         study.images.push_back(im);
     }
-    out.groundTruth = {
-        {"generator", "continuum truth (app/workflow/sample/ContinuumTruthStudy.h)"},
-        {"seed", p.seed},
-        {"formulas",
-         {{"tension", "k = E A / L_g, F_max = sigma_t A"},
-          {"bending", "1/k = S^3/(48 E I) + S/(4 kappa G A), kappa = 6(1+nu)/(7+6nu); F_max = 4 sigma_t I/(r S)"},
-          {"torsion", "b = G J / L_g, T_max = tau_s J / r, G = E/2(1+nu)"},
-          {"L_g", "length - 2 grip"}}},
-        {"parameters",
-         {{"radius_mm", p.radius_mm}, {"length_mm", p.length_mm}, {"E_MPa", p.youngs_MPa}, {"poisson", p.poisson},
-          {"tensile_strength_MPa", p.tensileStrength_MPa}, {"shear_strength_MPa", p.shearStrength_MPa},
-          {"span_mm", p.span_mm}, {"grip_mm", p.grip_mm}, {"modulus_scatter_cv", p.modulusScatterCv},
-          {"strength_scatter_cv", p.strengthScatterCv}, {"radius_scatter_cv", p.radiusScatterCv},
-          {"noise_fraction", p.noiseFraction}, {"tension_speed_factors", p.tensionSpeedFactors}}},
-        {"effect", {{"name", p.effect.name}, {"magnitude", p.effect.magnitude},
-                    {"meaning", p.effect.name == "none" ? "" : continuumTruthEffectRange(p.effect.name).meaning},
-                    {"model", "app/workflow/sample/ContinuumTruthEffect.h"}}},
-        {"tests", tests}};
+    out.groundTruth = groundTruthJson(p, tests);
     for (TestKind k : {TestKind::Tension, TestKind::Bending, TestKind::Torsion})
         out.groundTruth["nominal"][toString(k)] = continuumTruthFeatures(p, k);
     return out;
