@@ -88,37 +88,18 @@ double drawToe(SampleRandom& r, double probability, double linearExtent) {
     return r.uniform(0.08, 0.18) * linearExtent;
 }
 
-}  // namespace
-
-SampleStudyGenerator::SampleStudyGenerator(SampleStudyParameters parameters) : parameters_(parameters) {}
-
-double SampleStudyGenerator::tablePeakTorque_Nmm(const std::string& part, const std::string& group,
-                                                 const std::string& direction) {
-    const int p = indexOf(part, std::array<const char*, 3>{"tip", "middle", "end"});
-    const int g = indexOf(group, kGroups);
-    const int d = indexOf(direction, kDirections);
-    if (p < 0 || g < 0 || d < 0)
-        throw Error("the study's torque table has no entry for part '" + part + "', group '" + group +
-                    "', direction '" + direction + "'");
-    return kPeakTable[p][d][g];
-}
-
-SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
-    const SampleStudyParameters& p = parameters_;
-    checkParameters(p);
-    SampleStudy out;
-    Study& study = out.study;
-    study.title = "Sample study: radish petioles (synthetic, after Zhang et al. 2025, Front. Plant Sci. 16:1634962)";
-    study.results["sections"] = json::object();
-    study.results["sample_study"] = {{"seed", p.seed}, {"ground_truth_file", "ground_truth.json"},
-                                     {"generator", "petiolab sample-study"}};
+// What generate() builds up, test by test: the study, its curves and the
+// ground truth of every test, with the progress reported as tests are added.
+struct StudyAssembly {
+    const SampleStudyParameters& p;
+    Feedback& feedback;
+    SampleStudy& out;
+    int totalTests;
     json truthTests = json::array();
-    const double L = p.length_mm;
-    std::uint64_t specimenIndex = 0;
-    const int totalTests = 18 * p.torsionReplicates + p.tensionReplicates + p.bendingReplicates;
 
-    auto addTest = [&](const Specimen& s, TestKind kind, const SampledCurve& curve, double rateSi,
-                       double sampleRateHz, json truth) {
+    void addTest(const Specimen& s, TestKind kind, const SampledCurve& curve, double rateSi, double sampleRateHz,
+                 json truth) {
+        Study& study = out.study;
         TestRecord t;
         t.id = s.id + "-" + toString(kind);
         t.specimenId = s.id;
@@ -147,144 +128,172 @@ SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
         out.csvStyles.push_back(style);
         feedback.setProgress(static_cast<double>(study.tests.size()) / totalTests);
         feedback.throwIfCancelled();
-    };
+    }
+};
 
-    // Torsion: every specimen its own stream, in a fixed order.
+// One torsion specimen of part pi, moisture group gi, direction di, drawn
+// from its own stream r, and its test.
+void addTorsionTest(StudyAssembly& a, std::size_t pi, std::size_t gi, std::size_t di, int rep, double degPerSecond,
+                    SampleRandom& r) {
+    const SampleStudyParameters& p = a.p;
+    Study& study = a.out.study;
+    const double L = p.length_mm;
+    const PartSpec& part = kParts[pi];
+    Specimen s;
+    s.id = std::string(part.name) + "-" + kGroups[gi] + "-" + (di == 0 ? "L" : "R") + "-" + std::to_string(rep);
+    s.part = part.name;
+    s.moistureGroup = kGroups[gi];
+    s.direction = di == 0 ? TwistDirection::Left : TwistDirection::Right;
+    s.length_m = L * 1e-3;
+    // Moisture: the group's third of the part's measured range.
+    const double span = (part.moistureHighPct - part.moistureLowPct) / 3.0;
+    s.moisturePct = std::round(100.0 * (part.moistureLowPct + span * (gi + r.uniform(0.1, 0.9)))) / 100.0;
+
+    const double U = part.U_mm * r.lognormalFactor(p.sectionScatterCv);
+    const double t = part.t_mm * r.lognormalFactor(p.sectionScatterCv);
+    const double K = U * t * t * t / 3.0;                 // mm⁴
+    const double G = p.G_MPa * part.modulusFactor * kGroupModulusFactor[gi] *
+                     r.lognormalFactor(p.modulusScatterCv);  // MPa
+    const double b = G * K / L;                           // N·mm/rad, from G = L b / K
+    const double peak = kPeakTable[pi][di][gi] * r.lognormalFactor(p.peakScatterCv);
+
+    SampleCurveShape shape;
+    shape.slope = b * kPi / 180.0;                        // N·mm per degree
+    shape.peak = peak;
+    shape.linearFraction = r.uniform(0.75, 0.85);
+    shape.saturationUnits = r.uniform(2.5, 4.0);
+    shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / shape.slope);
+    shape.sharpDrop = true;
+    const double rateHz = pickSampleRate(shape.peakPosition(), degPerSecond, {10, 20, 25, 50}, 400);
+    const double noise = p.noiseFraction * peak;
+    SampledCurve curve = sampleCurve(shape, degPerSecond, rateHz, noise, 3, 4, r);
+    // Left-handed tests run to negative angles and torques, as
+    // testers record them; the analysis works on magnitudes.
+    const double sign = di == 0 ? -1.0 : 1.0;
+    if (sign < 0)
+        for (std::size_t i = 0; i < curve.x.size(); ++i) {
+            curve.x[i] = 0.0 - curve.x[i];  // 0.0 - 0.0 is +0, not -0
+            curve.y[i] = 0.0 - curve.y[i];
+        }
+    study.results["sections"][s.id] = {{"K_mm4", K},
+                                       {"U_mm", U},
+                                       {"t_mm", t},
+                                       {"formula", "thin-wall U t^3 / 3"},
+                                       {"source", "sample-generator"}};
+    json truth = {
+        {"length_mm", L},
+        {"U_mm", U},
+        {"t_mm", t},
+        {"K_mm4", K},
+        {"G_MPa", G},
+        {"slope_Nmm_per_rad", b},
+        {"peak_torque_Nmm", peak},
+        {"peak_torque_measured_Nmm", curve.measuredPeak},
+        {"table_peak_torque_Nmm", kPeakTable[pi][di][gi]},
+        {"angle_at_peak_deg", shape.peakPosition()},
+        {"failure_angle_deg", curve.failureX},
+        {"linear_from_deg", shape.linearStart()},
+        {"linear_to_deg", shape.linearEnd()},
+        {"toe_deg", shape.toe},
+        {"noise_sd_Nmm", noise},
+        {"sign", sign},
+        {"rate_deg_per_min", p.torsionRate_deg_per_min},
+    };
+    // measuredPeak was taken before the sign flip: a magnitude.
+    study.specimens.push_back(s);
+    a.addTest(study.specimens.back(), TestKind::Torsion, curve, p.torsionRate_deg_per_min * kPi / 180.0 / 60.0,
+              rateHz, std::move(truth));
+}
+
+// Torsion: every specimen its own stream, in a fixed order.
+void addTorsionTests(StudyAssembly& a, std::uint64_t& specimenIndex) {
+    const SampleStudyParameters& p = a.p;
     const double degPerSecond = p.torsionRate_deg_per_min / 60.0;
     for (std::size_t pi = 0; pi < kParts.size(); ++pi)
         for (std::size_t gi = 0; gi < kGroups.size(); ++gi)
             for (std::size_t di = 0; di < kDirections.size(); ++di)
                 for (int rep = 1; rep <= p.torsionReplicates; ++rep) {
                     SampleRandom r = SampleRandom::stream(p.seed, specimenIndex++);
-                    const PartSpec& part = kParts[pi];
-                    Specimen s;
-                    s.id = std::string(part.name) + "-" + kGroups[gi] + "-" + (di == 0 ? "L" : "R") + "-" +
-                           std::to_string(rep);
-                    s.part = part.name;
-                    s.moistureGroup = kGroups[gi];
-                    s.direction = di == 0 ? TwistDirection::Left : TwistDirection::Right;
-                    s.length_m = L * 1e-3;
-                    // Moisture: the group's third of the part's measured range.
-                    const double span = (part.moistureHighPct - part.moistureLowPct) / 3.0;
-                    s.moisturePct = std::round(100.0 * (part.moistureLowPct + span * (gi + r.uniform(0.1, 0.9)))) / 100.0;
-
-                    const double U = part.U_mm * r.lognormalFactor(p.sectionScatterCv);
-                    const double t = part.t_mm * r.lognormalFactor(p.sectionScatterCv);
-                    const double K = U * t * t * t / 3.0;                 // mm⁴
-                    const double G = p.G_MPa * part.modulusFactor * kGroupModulusFactor[gi] *
-                                     r.lognormalFactor(p.modulusScatterCv);  // MPa
-                    const double b = G * K / L;                           // N·mm/rad, from G = L b / K
-                    const double peak = kPeakTable[pi][di][gi] * r.lognormalFactor(p.peakScatterCv);
-
-                    SampleCurveShape shape;
-                    shape.slope = b * kPi / 180.0;                        // N·mm per degree
-                    shape.peak = peak;
-                    shape.linearFraction = r.uniform(0.75, 0.85);
-                    shape.saturationUnits = r.uniform(2.5, 4.0);
-                    shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / shape.slope);
-                    shape.sharpDrop = true;
-                    const double rateHz = pickSampleRate(shape.peakPosition(), degPerSecond, {10, 20, 25, 50}, 400);
-                    const double noise = p.noiseFraction * peak;
-                    SampledCurve curve = sampleCurve(shape, degPerSecond, rateHz, noise, 3, 4, r);
-                    // Left-handed tests run to negative angles and torques, as
-                    // testers record them; the analysis works on magnitudes.
-                    const double sign = di == 0 ? -1.0 : 1.0;
-                    if (sign < 0)
-                        for (std::size_t i = 0; i < curve.x.size(); ++i) {
-                            curve.x[i] = 0.0 - curve.x[i];  // 0.0 - 0.0 is +0, not -0
-                            curve.y[i] = 0.0 - curve.y[i];
-                        }
-                    study.results["sections"][s.id] = {{"K_mm4", K},
-                                                       {"U_mm", U},
-                                                       {"t_mm", t},
-                                                       {"formula", "thin-wall U t^3 / 3"},
-                                                       {"source", "sample-generator"}};
-                    json truth = {
-                        {"length_mm", L},
-                        {"U_mm", U},
-                        {"t_mm", t},
-                        {"K_mm4", K},
-                        {"G_MPa", G},
-                        {"slope_Nmm_per_rad", b},
-                        {"peak_torque_Nmm", peak},
-                        {"peak_torque_measured_Nmm", curve.measuredPeak},
-                        {"table_peak_torque_Nmm", kPeakTable[pi][di][gi]},
-                        {"angle_at_peak_deg", shape.peakPosition()},
-                        {"failure_angle_deg", curve.failureX},
-                        {"linear_from_deg", shape.linearStart()},
-                        {"linear_to_deg", shape.linearEnd()},
-                        {"toe_deg", shape.toe},
-                        {"noise_sd_Nmm", noise},
-                        {"sign", sign},
-                        {"rate_deg_per_min", p.torsionRate_deg_per_min},
-                    };
-                    // measuredPeak was taken before the sign flip: a magnitude.
-                    study.specimens.push_back(s);
-                    addTest(study.specimens.back(), TestKind::Torsion, curve,
-                            p.torsionRate_deg_per_min * kPi / 180.0 / 60.0, rateHz, std::move(truth));
+                    addTorsionTest(a, pi, gi, di, rep, degPerSecond, r);
                 }
+}
 
-    // Tension and bending: middle part, group II.
+// One tension (or bending) specimen of the middle part, group II, drawn from
+// its own stream r, and its test.
+void addTensionOrBendingTest(StudyAssembly& a, bool tension, int rep, SampleRandom& r) {
+    const SampleStudyParameters& p = a.p;
+    Study& study = a.out.study;
+    const double L = p.length_mm;
+    Specimen s;
+    s.id = std::string("middle-II-") + (tension ? "T" : "B") + "-" + std::to_string(rep);
+    s.part = "middle";
+    s.moistureGroup = "II";
+    s.length_m = L * 1e-3;
+    const PartSpec& part = kParts[1];
+    const double span = (part.moistureHighPct - part.moistureLowPct) / 3.0;
+    s.moisturePct = std::round(100.0 * (part.moistureLowPct + span * (1 + r.uniform(0.1, 0.9)))) / 100.0;
+
+    SampleCurveShape shape;
+    const double k = (tension ? p.tensionStiffness_N_per_mm : p.bendingStiffness_N_per_mm) *
+                     r.lognormalFactor(p.stiffnessScatterCv);
+    const double peak = (tension ? p.tensionPeak_N : p.bendingPeak_N) * r.lognormalFactor(p.forceScatterCv);
+    shape.slope = k;
+    shape.peak = peak;
+    if (tension) {
+        // Elastic, then tensile failure (rounding), then fracture.
+        shape.linearFraction = r.uniform(0.60, 0.75);
+        shape.saturationUnits = r.uniform(2.0, 3.5);
+        shape.sharpDrop = true;
+    } else {
+        // Elastic, then plastic: a rounded peak and a slow decline.
+        shape.linearFraction = r.uniform(0.55, 0.70);
+        shape.saturationUnits = r.uniform(2.5, 4.0);
+        shape.sharpDrop = false;
+        shape.softenTo = r.uniform(0.80, 0.90);
+        shape.softenLength = r.uniform(0.25, 0.40);
+    }
+    shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / k);
+    const double xRate = tension ? p.tensionRate_mm_per_s : p.bendingRate_mm_per_s;
+    const double rateHz = tension ? pickSampleRate(shape.peakPosition(), xRate, {10, 20, 50}, 300)
+                                  : pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300);
+    const double noise = p.noiseFraction * peak;
+    SampledCurve curve = sampleCurve(shape, xRate, rateHz, noise, 4, 4, r);
+    json truth = {
+        {"length_mm", L},
+        {"stiffness_N_per_mm", k},
+        {"peak_force_N", peak},
+        {"peak_force_measured_N", curve.measuredPeak},
+        {"displacement_at_peak_mm", shape.peakPosition()},
+        {"failure_displacement_mm", curve.failureX},
+        {"linear_from_mm", shape.linearStart()},
+        {"linear_to_mm", shape.linearEnd()},
+        {"toe_mm", shape.toe},
+        {"noise_sd_N", noise},
+        {"rate_mm_per_s", xRate},
+    };
+    if (!tension) truth["span_mm"] = p.bendingSpan_mm;
+    study.specimens.push_back(s);
+    a.addTest(study.specimens.back(), tension ? TestKind::Tension : TestKind::Bending, curve, xRate * 1e-3, rateHz,
+              std::move(truth));
+}
+
+// Tension and bending: middle part, group II.
+void addTensionAndBendingTests(StudyAssembly& a, std::uint64_t& specimenIndex) {
+    const SampleStudyParameters& p = a.p;
     for (int kindIndex = 0; kindIndex < 2; ++kindIndex) {
         const bool tension = kindIndex == 0;
         const int n = tension ? p.tensionReplicates : p.bendingReplicates;
         for (int rep = 1; rep <= n; ++rep) {
             SampleRandom r = SampleRandom::stream(p.seed, specimenIndex++);
-            Specimen s;
-            s.id = std::string("middle-II-") + (tension ? "T" : "B") + "-" + std::to_string(rep);
-            s.part = "middle";
-            s.moistureGroup = "II";
-            s.length_m = L * 1e-3;
-            const PartSpec& part = kParts[1];
-            const double span = (part.moistureHighPct - part.moistureLowPct) / 3.0;
-            s.moisturePct = std::round(100.0 * (part.moistureLowPct + span * (1 + r.uniform(0.1, 0.9)))) / 100.0;
-
-            SampleCurveShape shape;
-            const double k = (tension ? p.tensionStiffness_N_per_mm : p.bendingStiffness_N_per_mm) *
-                             r.lognormalFactor(p.stiffnessScatterCv);
-            const double peak = (tension ? p.tensionPeak_N : p.bendingPeak_N) * r.lognormalFactor(p.forceScatterCv);
-            shape.slope = k;
-            shape.peak = peak;
-            if (tension) {
-                // Elastic, then tensile failure (rounding), then fracture.
-                shape.linearFraction = r.uniform(0.60, 0.75);
-                shape.saturationUnits = r.uniform(2.0, 3.5);
-                shape.sharpDrop = true;
-            } else {
-                // Elastic, then plastic: a rounded peak and a slow decline.
-                shape.linearFraction = r.uniform(0.55, 0.70);
-                shape.saturationUnits = r.uniform(2.5, 4.0);
-                shape.sharpDrop = false;
-                shape.softenTo = r.uniform(0.80, 0.90);
-                shape.softenLength = r.uniform(0.25, 0.40);
-            }
-            shape.toe = drawToe(r, p.toeProbability, shape.linearFraction * peak / k);
-            const double xRate = tension ? p.tensionRate_mm_per_s : p.bendingRate_mm_per_s;
-            const double rateHz = tension ? pickSampleRate(shape.peakPosition(), xRate, {10, 20, 50}, 300)
-                                          : pickSampleRate(shape.peakPosition(), xRate, {100, 200, 250, 500}, 300);
-            const double noise = p.noiseFraction * peak;
-            SampledCurve curve = sampleCurve(shape, xRate, rateHz, noise, 4, 4, r);
-            json truth = {
-                {"length_mm", L},
-                {"stiffness_N_per_mm", k},
-                {"peak_force_N", peak},
-                {"peak_force_measured_N", curve.measuredPeak},
-                {"displacement_at_peak_mm", shape.peakPosition()},
-                {"failure_displacement_mm", curve.failureX},
-                {"linear_from_mm", shape.linearStart()},
-                {"linear_to_mm", shape.linearEnd()},
-                {"toe_mm", shape.toe},
-                {"noise_sd_N", noise},
-                {"rate_mm_per_s", xRate},
-            };
-            if (!tension) truth["span_mm"] = p.bendingSpan_mm;
-            study.specimens.push_back(s);
-            addTest(study.specimens.back(), tension ? TestKind::Tension : TestKind::Bending, curve, xRate * 1e-3,
-                    rateHz, std::move(truth));
+            addTensionOrBendingTest(a, tension, rep, r);
         }
     }
+}
 
-    out.groundTruth = {
+// ground_truth.json without its images: the formulas, the parameters and the
+// truth of every test.
+json groundTruthDocument(const SampleStudyParameters& p, json truthTests) {
+    return {
         {"generator", "petiolab sample-study"},
         {"seed", p.seed},
         {"reference", "Zhang et al. (2025), Front. Plant Sci. 16:1634962; DESIGN.md section 1"},
@@ -318,9 +327,12 @@ SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
           {"toe_probability", p.toeProbability}}},
         {"tests", std::move(truthTests)},
     };
+}
 
-    // One representative SEM section per part.
-    out.images = makeSampleSectionImages(p.seed);
+// One representative SEM section per part.
+void addSectionImages(SampleStudy& out, std::uint64_t seed) {
+    Study& study = out.study;
+    out.images = makeSampleSectionImages(seed);
     out.groundTruth["images"] = json::array();
     for (const auto& im : out.images) {
         ImageRecord rec;
@@ -333,6 +345,42 @@ SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
         t["part"] = im.part;
         out.groundTruth["images"].push_back(t);
     }
+}
+
+}  // namespace
+
+SampleStudyGenerator::SampleStudyGenerator(SampleStudyParameters parameters) : parameters_(parameters) {}
+
+double SampleStudyGenerator::tablePeakTorque_Nmm(const std::string& part, const std::string& group,
+                                                 const std::string& direction) {
+    const int p = indexOf(part, std::array<const char*, 3>{"tip", "middle", "end"});
+    const int g = indexOf(group, kGroups);
+    const int d = indexOf(direction, kDirections);
+    if (p < 0 || g < 0 || d < 0)
+        throw Error("the study's torque table has no entry for part '" + part + "', group '" + group +
+                    "', direction '" + direction + "'");
+    return kPeakTable[p][d][g];
+}
+
+SampleStudy SampleStudyGenerator::generate(Feedback& feedback) const {
+    const SampleStudyParameters& p = parameters_;
+    checkParameters(p);
+    SampleStudy out;
+    Study& study = out.study;
+    study.title = "Sample study: radish petioles (synthetic, after Zhang et al. 2025, Front. Plant Sci. 16:1634962)";
+    study.results["sections"] = json::object();
+    study.results["sample_study"] = {{"seed", p.seed}, {"ground_truth_file", "ground_truth.json"},
+                                     {"generator", "petiolab sample-study"}};
+    // Specimens are numbered across torsion, then tension and bending; the
+    // number picks each one's random stream, so this order fixes the study.
+    std::uint64_t specimenIndex = 0;
+    const int totalTests = 18 * p.torsionReplicates + p.tensionReplicates + p.bendingReplicates;
+    StudyAssembly assembly{p, feedback, out, totalTests};
+
+    addTorsionTests(assembly, specimenIndex);
+    addTensionAndBendingTests(assembly, specimenIndex);
+    out.groundTruth = groundTruthDocument(p, std::move(assembly.truthTests));
+    addSectionImages(out, p.seed);
     return out;
 }
 
