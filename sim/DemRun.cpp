@@ -99,37 +99,17 @@ QuasiStaticAttempt measuredAttempt(const VirtualTestResult& t, double speedup) {
     return q;
 }
 
-}  // namespace
-
-DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& geometry,
-                        const SimulationProtocol& protocol, const DemRunSettings& s, Feedback& feedback) {
-    const auto start = std::chrono::steady_clock::now();
-    DemRunReport rep;
-    rep.preset = resolutionPreset(s.preset);
-    ModelParameters model = ModelParameters::fromParameterSet(parameters);
-    // The run's own size (CLI --resolution-mm), the parameter set's, the preset's count.
-    rep.preset.diameter_m = s.diameter_m > 0            ? s.diameter_m
-                            : model.particleDiameter_m > 0 ? model.particleDiameter_m
-                                                           : particleDiameter(rep.preset, geometry);
-    if (s.massScale > 0) rep.preset.massScale = s.massScale;
-
-    if (!parameters.values.count("local_damping")) model.localDamping = rep.preset.localDamping;
-    // The run's own setting first (CLI --packing), then the parameter set's option.
-    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
-    else if (!model.packing.empty()) rep.preset.packing = parsePackingKind(model.packing);
-
-    std::unique_ptr<VtkSeries> vtk;
-    if (!s.outDir.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(s.outDir, ec);
-        if (ec) throw Error("cannot create the output folder: " + ec.message(), s.outDir.string());
-    }
+// Runs the test, and reruns it at half the speed-up while it fails the
+// quasi-static check, up to the preset's limit; returns the last attempt,
+// with rep.test, rep.speedup and the warnings about the reruns filled in.
+Attempt runUntilQuasiStatic(const ModelParameters& model, const SpecimenGeometry& geometry,
+                            const SimulationProtocol& protocol, const DemRunSettings& s, DemRunReport& rep,
+                            std::unique_ptr<VtkSeries>& vtk, std::vector<std::string>& rerunNotes, Feedback& feedback) {
     // A run that fails the quasi-static check is rerun at half the speed-up, up
     // to the preset's limit, unless the user fixed the speed-up: its features
     // would be inertia's, not the specimen's.
     const int reruns = s.speedup > 0 ? 0 : std::max(0, s.quasiStaticReruns >= 0 ? s.quasiStaticReruns
                                                                                 : rep.preset.quasiStaticReruns);
-    std::vector<std::string> rerunNotes;
     double speedup = s.speedup;
     Attempt a;
     QuasiStaticAttempt previous;
@@ -169,13 +149,14 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
             rep.test.warnings.push_back("still not quasi-static after " + std::to_string(rerunNotes.size()) +
                                         " rerun(s): its features are inertia's, not the specimen's");
     }
-    DemModel& dm = a.model;
-    rep.info = dm.info;
-    rep.meshFixtures = a.options.meshFixtures;
-    rep.events = dm.world->breakEvents();
-    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const VirtualTestOptions& vo = a.options;
+    return a;
+}
 
+// The run's figures beside the curve's: sizes, steps, energies, the period.
+void addRunDiagnostics(DemRunReport& rep, const Attempt& a, const ModelParameters& model, const DemRunSettings& s,
+                       const SimulationProtocol& protocol, const SpecimenGeometry& geometry, std::size_t reruns) {
+    const DemModel& dm = a.model;
+    const VirtualTestOptions& vo = a.options;
     auto& d = rep.diagnostics;
     d = rep.test.diagnostics;
     d["particles"] = dm.info.particles;
@@ -191,7 +172,7 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["threads"] = s.threads;
     d["seed"] = static_cast<double>(s.seed);
     d["wall_time_s"] = rep.wall_s;
-    d["quasi_static_reruns"] = static_cast<double>(rerunNotes.size());
+    d["quasi_static_reruns"] = static_cast<double>(reruns);
     d["natural_period_s"] = a.period.period_s;
     d["loading_periods"] = a.period.period_s > 0 ? rep.test.diagnostics.at("simulated_time_s") / a.period.period_s : 0.0;
     d["affine_youngs_modulus_Pa"] = a.period.youngs_Pa;
@@ -210,15 +191,18 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
     d["memory_bytes_per_particle"] = static_cast<double>(dm.world->memoryBytes()) / std::max(1, dm.info.particles);
     // The length the lab's formulas see: between the clamps (tension, torsion) or the span.
     d[SimulationKey::GaugeLength_mm] = makeProtocol(protocol.kind)->freeLength(geometry.length_m, vo, rep.preset.diameter_m) * 1e3;
+}
+
+void addBondStressDiagnostics(const DemWorld& world, std::map<std::string, double>& d) {
     // Stresses the intact bonds carry at the end: the scale on which bond
     // strengths act, so a calibration can choose strength ranges that break
     // bonds (the study's strengths never do, DESIGN.md).
     {
         std::vector<double> sn, st;
-        for (const Bond& b : dm.world->bonds())
+        for (const Bond& b : world.bonds())
             if (b.broken == BondBreakMode::None) {
-                sn.push_back(bondNormalStress(b, dm.world->bondConstants(b)));
-                st.push_back(bondShearStress(b, dm.world->bondConstants(b)));
+                sn.push_back(bondNormalStress(b, world.bondConstants(b)));
+                st.push_back(bondShearStress(b, world.bondConstants(b)));
             }
         auto quantile = [](std::vector<double>& v, double q) {
             if (v.empty()) return 0.0;
@@ -232,6 +216,11 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
         d[SimulationKey::BondShearStressMax_Pa] = quantile(st, 1.0);
     }
 
+}
+
+// The curve, the bond breaks, the VTK series and the summary, in outDir.
+void writeRunFiles(DemRunReport& rep, const DemRunSettings& s, const VtkSeries* vtk, const SimulationProtocol& protocol,
+                   const SpecimenGeometry& geometry, const std::string& parameterSetName) {
     if (!s.outDir.empty()) {
         const std::string kind = toString(protocol.kind);
         writeCurveCsv(s.outDir / (kind + "_curve.csv"), rep.test.curve);
@@ -239,9 +228,46 @@ DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& 
         writeBondBreaksCsv(s.outDir / (kind + "_bond_breaks.csv"), rep.events);
         rep.files.push_back((s.outDir / (kind + "_bond_breaks.csv")).string());
         if (vtk) rep.files.insert(rep.files.end(), vtk->files().begin(), vtk->files().end());
-        writeFileAtomically(s.outDir / (kind + "_summary.json"), summaryJson(rep, protocol, geometry, parameters.name));
+        writeFileAtomically(s.outDir / (kind + "_summary.json"), summaryJson(rep, protocol, geometry, parameterSetName));
         rep.files.push_back((s.outDir / (kind + "_summary.json")).string());
     }
+}
+
+}  // namespace
+
+DemRunReport runDemTest(const ParameterSet& parameters, const SpecimenGeometry& geometry,
+                        const SimulationProtocol& protocol, const DemRunSettings& s, Feedback& feedback) {
+    const auto start = std::chrono::steady_clock::now();
+    DemRunReport rep;
+    rep.preset = resolutionPreset(s.preset);
+    ModelParameters model = ModelParameters::fromParameterSet(parameters);
+    // The run's own size (CLI --resolution-mm), the parameter set's, the preset's count.
+    rep.preset.diameter_m = s.diameter_m > 0            ? s.diameter_m
+                            : model.particleDiameter_m > 0 ? model.particleDiameter_m
+                                                           : particleDiameter(rep.preset, geometry);
+    if (s.massScale > 0) rep.preset.massScale = s.massScale;
+
+    if (!parameters.values.count("local_damping")) model.localDamping = rep.preset.localDamping;
+    // The run's own setting first (CLI --packing), then the parameter set's option.
+    if (!s.packing.empty()) rep.preset.packing = parsePackingKind(s.packing);
+    else if (!model.packing.empty()) rep.preset.packing = parsePackingKind(model.packing);
+
+    std::unique_ptr<VtkSeries> vtk;
+    if (!s.outDir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(s.outDir, ec);
+        if (ec) throw Error("cannot create the output folder: " + ec.message(), s.outDir.string());
+    }
+    std::vector<std::string> rerunNotes;
+    Attempt a = runUntilQuasiStatic(model, geometry, protocol, s, rep, vtk, rerunNotes, feedback);
+    const DemModel& dm = a.model;
+    rep.info = dm.info;
+    rep.meshFixtures = a.options.meshFixtures;
+    rep.events = dm.world->breakEvents();
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    addRunDiagnostics(rep, a, model, s, protocol, geometry, rerunNotes.size());
+    addBondStressDiagnostics(*dm.world, rep.diagnostics);
+    if (!s.outDir.empty()) writeRunFiles(rep, s, vtk.get(), protocol, geometry, parameters.name);
     return rep;
 }
 
