@@ -662,12 +662,14 @@ private slots:
         MainWindow* w = window_.get();
         w->pages()->setCurrentWidget(w->calibrationPage());
         CalibrationPage* page = w->calibrationPage();
-        const char* names[] = {"designs", "anova", "pareto", "surface", "validation", "identifiability", "overlays", "summary"};
-        QCOMPARE(page->tabs()->count(), 9);
+        const std::vector<std::string> names = {"setup",      "designs",         "anova",    "pareto", "surface",
+                                                "validation", "identifiability", "overlays", "summary"};
+        QCOMPARE(page->tabs()->count(), static_cast<int>(names.size()));
         for (int i = 0; i < page->tabs()->count(); ++i) {
             page->tabs()->setCurrentIndex(i);
             QTest::qWait(30);
-            const QString file = QString::fromStdString((testRoot() / (std::string("calibration-") + names[i] + ".png")).string());
+            const std::string name = "calibration-" + names[static_cast<std::size_t>(i)] + ".png";
+            const QString file = QString::fromStdString((testRoot() / name).string());
             QVERIFY(w->grab().save(file));
             QVERIFY(QImage(file).width() >= 1000);
         }
