@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
+#include "sim/LeastSquaresSlope.h"
 
 namespace petiolab::sim {
 
@@ -45,19 +46,9 @@ void VirtualTestOptions::checkClamps(double length_m) const {
 
 namespace {
 
-// Least-squares slope of y(x) over the points with x in [a, b].
+// Least-squares slope of y(x) over the points with x in [a, b]; 0 without two.
 double slopeOver(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        if (x[i] < a || x[i] > b) continue;
-        n += 1;
-        sx += x[i];
-        sy += y[i];
-        sxx += x[i] * x[i];
-        sxy += x[i] * y[i];
-    }
-    const double d = n * sxx - sx * sx;
-    return n >= 2 && d > 0 ? (n * sxy - sx * sy) / d : 0.0;
+    return leastSquaresSlope(x, y, [&](std::size_t i) { return !(x[i] < a || x[i] > b); }).value_or(0.0);
 }
 
 }  // namespace

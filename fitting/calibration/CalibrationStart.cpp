@@ -40,10 +40,10 @@ MeasuredKinds kindsOf(const CalibrationStartParams& p) {
 
 // E and G of the measured slopes, and the bond stiffnesses and the contact
 // modulus that give them in this packing.
-void startStiffnesses(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
+void startStiffnesses(const EffectivePropertyMap& map, const CalibrationStartParams& p, const MeasuredKinds& kinds,
+                      CalibrationStart& s) {
     const BondParameterNames& n = p.names;
     const double nu = map.poisson;
-    const MeasuredKinds kinds = kindsOf(p);
     const MeasuredMechanics* tension = kinds.tension;
     const MeasuredMechanics* bending = kinds.bending;
     const MeasuredMechanics* torsion = kinds.torsion;
@@ -108,9 +108,9 @@ void startStiffnesses(const EffectivePropertyMap& map, const CalibrationStartPar
 
 // The tensile and shear strengths of the measured peaks, and the bond
 // strengths that give them in this packing.
-void startStrengths(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
+void startStrengths(const EffectivePropertyMap& map, const CalibrationStartParams& p, const MeasuredKinds& kinds,
+                    CalibrationStart& s) {
     const BondParameterNames& n = p.names;
-    const MeasuredKinds kinds = kindsOf(p);
     const MeasuredMechanics* tension = kinds.tension;
     const MeasuredMechanics* bending = kinds.bending;
     const MeasuredMechanics* torsion = kinds.torsion;
@@ -164,9 +164,9 @@ void startStrengths(const EffectivePropertyMap& map, const CalibrationStartParam
 }
 
 // The ranges: a factor around the start.
-void startRanges(const EffectivePropertyMap& map, const CalibrationStartParams& p, CalibrationStart& s) {
+void startRanges(const EffectivePropertyMap& map, const CalibrationStartParams& p, const MeasuredKinds& kinds,
+                 CalibrationStart& s) {
     const BondParameterNames& n = p.names;
-    const MeasuredKinds kinds = kindsOf(p);
     const MeasuredMechanics* tension = kinds.tension;
     const MeasuredMechanics* bending = kinds.bending;
     const MeasuredMechanics* torsion = kinds.torsion;
@@ -197,9 +197,10 @@ CalibrationStart startFromData(const EffectivePropertyMap& map, const Calibratio
     CalibrationStart s;
     s.start = p.base;
     s.start.values[n.particleDiameter] = p.particleDiameter_m;
-    startStiffnesses(map, p, s);
-    startStrengths(map, p, s);
-    startRanges(map, p, s);
+    const MeasuredKinds kinds = kindsOf(p);
+    startStiffnesses(map, p, kinds, s);
+    startStrengths(map, p, kinds, s);
+    startRanges(map, p, kinds, s);
     return s;
 }
 

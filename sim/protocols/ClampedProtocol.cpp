@@ -1,6 +1,7 @@
 #include "sim/protocols/ClampedProtocol.h"
 
 #include "core/Error.h"
+#include "sim/VirtualTest.h"
 
 namespace petiolab::sim {
 
@@ -27,6 +28,17 @@ void ClampedProtocol::holdEnds(DemWorld& world, const SpecimenInfo& info, double
     lower.axis = upper.axis = {1, 0, 0};
     fixed_ = world.addGroup(lower);
     moving_ = world.addGroup(upper);
+}
+
+double ClampedProtocol::betweenGrips(double length_m, const VirtualTestOptions& o) {
+    o.checkClamps(length_m);
+    return length_m - 2.0 * o.clampLengthFor(length_m);
+}
+
+void ClampedProtocol::holdGrips(DemWorld& world, const SpecimenInfo& info, VirtualTestOptions& o) {
+    o.checkClamps(info.length_m);
+    o.clampLength_m = o.clampLengthFor(info.length_m);
+    holdEnds(world, info, o.clampLength_m);
 }
 
 double ClampedProtocol::clampSpacing(const DemWorld& world) const {

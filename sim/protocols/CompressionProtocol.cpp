@@ -17,6 +17,7 @@
 
 #include "core/Error.h"
 #include "core/SignificantDigits.h"
+#include "sim/LeastSquaresSlope.h"
 #include "sim/VirtualTest.h"
 #include "sim/protocols/ClampedProtocol.h"
 
@@ -110,17 +111,10 @@ void CompressionProtocol::addFeatures(const std::vector<double>& curveX, double 
     // Least-squares slope of the lateral on the axial strain (compression
     // positive, so a spreading specimen has a positive lateral strain and
     // nu = its slope).
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < curveX.size() && k < axial_.size(); ++k) {
-        if (curveX[k] < from || curveX[k] > to) continue;
-        n += 1;
-        sx += axial_[k];
-        sy += lateral_[k];
-        sxx += axial_[k] * axial_[k];
-        sxy += axial_[k] * lateral_[k];
-    }
-    const double det = n * sxx - sx * sx;
-    if (n >= 2 && det > 0) features["poisson_ratio"] = (n * sxy - sx * sy) / det;
+    const auto nu = leastSquaresSlope(axial_, lateral_, [&](std::size_t k) {
+        return k < curveX.size() && !(curveX[k] < from || curveX[k] > to);
+    });
+    if (nu) features["poisson_ratio"] = *nu;
 }
 
 }  // namespace

@@ -16,8 +16,7 @@ class TensionProtocol final : public ClampedProtocol {
 public:
     TestKind kind() const override { return TestKind::Tension; }
     double freeLength(double length_m, const VirtualTestOptions& o, double) const override {
-        o.checkClamps(length_m);
-        return length_m - 2.0 * o.clampLengthFor(length_m);
+        return betweenGrips(length_m, o);
     }
     double strainRate(double labRate, double, double freeLength_m) const override { return labRate / freeLength_m; }
     NaturalMode firstMode(const SpecimenModuli& m, double L) const override {
@@ -25,9 +24,7 @@ public:
                 "axial, fixed-fixed bar between the clamps"};
     }
     void setUp(DemWorld& world, const SpecimenInfo& info, VirtualTestOptions& o, double simSpeed) override {
-        o.checkClamps(info.length_m);
-        o.clampLength_m = o.clampLengthFor(info.length_m);
-        holdEnds(world, info, o.clampLength_m);
+        holdGrips(world, info, o);
         world.group(moving_).velocity = {simSpeed, 0, 0};
     }
     void setLoadingSpeed(DemWorld& world, double speed) const override { world.group(moving_).velocity = {speed, 0, 0}; }

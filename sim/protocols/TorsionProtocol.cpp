@@ -18,8 +18,7 @@ class TorsionProtocol final : public ClampedProtocol {
 public:
     TestKind kind() const override { return TestKind::Torsion; }
     double freeLength(double length_m, const VirtualTestOptions& o, double) const override {
-        o.checkClamps(length_m);
-        return length_m - 2.0 * o.clampLengthFor(length_m);
+        return betweenGrips(length_m, o);
     }
     double strainRate(double labRate, double radius_m, double freeLength_m) const override {
         return labRate * radius_m / freeLength_m;
@@ -29,9 +28,7 @@ public:
                 "torsional, fixed-fixed shaft between the clamps"};
     }
     void setUp(DemWorld& world, const SpecimenInfo& info, VirtualTestOptions& o, double simSpeed) override {
-        o.checkClamps(info.length_m);
-        o.clampLength_m = o.clampLengthFor(info.length_m);
-        holdEnds(world, info, o.clampLength_m);
+        holdGrips(world, info, o);
         sign_ = o.direction == TwistDirection::Right ? -1.0 : 1.0;
         world.group(moving_).angularSpeed = sign_ * simSpeed;
     }

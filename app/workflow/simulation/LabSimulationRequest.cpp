@@ -8,6 +8,7 @@
 #include "core/SignificantDigits.h"
 #include "core/TestKindTraits.h"
 #include "core/Units.h"
+#include "sim/DemModel.h"
 #include "sim/VirtualTest.h"
 
 namespace petiolab::app {
@@ -23,17 +24,10 @@ double toSi(double value, const std::string& unit, const char* fallbackUnit, Dim
     return u.toSi(value);
 }
 
-// The radius of the circle of the section's area.
+// The radius of the circle of the section's area, as the solver measures it.
 double equalAreaRadius(const SpecimenGeometry& g) {
     if (g.sectionPolygon_m.empty()) return g.radius_m;
-    double twiceArea = 0.0;
-    const auto& v = g.sectionPolygon_m;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        const auto& [y0, z0] = v[i];
-        const auto& [y1, z1] = v[(i + 1) % v.size()];
-        twiceArea += y0 * z1 - y1 * z0;
-    }
-    return std::sqrt(0.5 * std::abs(twiceArea) / std::numbers::pi);
+    return std::sqrt(sim::sectionFor(g)->area() / std::numbers::pi);
 }
 
 }  // namespace
