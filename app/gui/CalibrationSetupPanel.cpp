@@ -1,5 +1,8 @@
 #include "app/gui/CalibrationSetupPanel.h"
 
+#include <map>
+#include <string>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -97,16 +100,25 @@ CalibrationSetupPanel::CalibrationSetupPanel(QWidget* parent)
 void CalibrationSetupPanel::rangesChanged() { factors_->setEnabled(ranges_->currentIndex() == kExplicit); }
 
 void CalibrationSetupPanel::offerStudy(const StudyAnalysisResult& analysis) {
+    // A new analysis (an edited window, say) keeps what the user chose for
+    // the targets it still offers.
+    std::map<std::string, std::pair<bool, double>> chosen;
+    for (int r = 0; r < targets_->rowCount(); ++r) {
+        const auto* w = qobject_cast<const QDoubleSpinBox*>(targets_->cellWidget(r, 2));
+        chosen[targets_->item(r, 1)->text().toStdString()] = {targets_->item(r, 0)->checkState() == Qt::Checked,
+                                                               w ? w->value() : 1.0};
+    }
     targets_->setRowCount(0);
     for (const std::string& spec : defaultTargetSpecs(analysis)) {
+        const auto before = chosen.find(spec);
         const int r = targets_->rowCount();
         targets_->insertRow(r);
-        targets_->setItem(r, 0, checkItem(true));
+        targets_->setItem(r, 0, checkItem(before == chosen.end() || before->second.first));
         targets_->setItem(r, 1, fixedItem(spec));
         auto* w = new QDoubleSpinBox;
         w->setRange(0.01, 100.0);
         w->setDecimals(2);
-        w->setValue(1.0);
+        w->setValue(before == chosen.end() ? 1.0 : before->second.second);
         targets_->setCellWidget(r, 2, w);
     }
     // Held out: the CLI's choices, then each kind the study has.

@@ -22,8 +22,9 @@ class CalibrationSetupPanel : public QWidget {
 public:
     explicit CalibrationSetupPanel(QWidget* parent = nullptr);
 
-    // Lists the study's default targets (all checked, weight 1) and offers
-    // its test kinds as held-out choices; the other fields keep their values.
+    // Lists the study's default targets (checked, weight 1, unless the user
+    // chose otherwise for a target already listed) and offers its test kinds
+    // as held-out choices; the other fields keep their values.
     void offerStudy(const StudyAnalysisResult& analysis);
     // The fields as the CLI's options; the resolution preset is the page's.
     CalibrationSetup setup() const;

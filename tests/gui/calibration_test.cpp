@@ -570,6 +570,10 @@ private slots:
             cliTargets += (i > 1 ? "," : "") + offered[i] + (i == 4 ? ":2" : "");
         QCOMPARE(page->setup().targets, cliTargets);
         QCOMPARE(page->setup().holdout, std::string("torsion"));
+        // A new analysis of the study (an edited window) keeps these choices.
+        panel->offerStudy(*w->document().analysis());
+        QCOMPARE(page->setup().targets, cliTargets);
+        QCOMPARE(page->setup().holdout, std::string("torsion"));
 
         // Explicit ranges: the listed factors but the last, as name:low:high.
         panel->rangesCombo()->setCurrentIndex(2);
