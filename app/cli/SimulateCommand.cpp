@@ -2,6 +2,7 @@
 
 #include "app/cli/OptionChecks.h"
 #include "app/cli/UsageError.h"
+#include <algorithm>
 #include <memory>
 #include <ostream>
 
@@ -135,16 +136,21 @@ std::string studySpeeds() {
     return text;
 }
 
-// "70 mm (tension), ..., 2 diameters (compression)".
+// "70 mm (tension, torsion, bending), 2 section diameters (compression)":
+// the kinds that share a default length named together.
 std::string defaultLengths() {
-    std::string text;
+    std::vector<std::pair<std::string, std::string>> groups;  // (length, kinds)
     for (const TestKind k : allTestKinds()) {
         const TestKindTraits& t = traitsOf(k);
-        text += (text.empty() ? "" : ", ") +
-                (t.defaultLengthInDiameters > 0 ? significantDigits(t.defaultLengthInDiameters, 3) + " section diameters"
-                                                : significantDigits(t.defaultLength_mm, 3) + " mm") +
-                " (" + toString(k) + ")";
+        const std::string length = t.defaultLengthInDiameters > 0
+                                       ? significantDigits(t.defaultLengthInDiameters, 3) + " section diameters"
+                                       : significantDigits(t.defaultLength_mm, 3) + " mm";
+        auto same = std::find_if(groups.begin(), groups.end(), [&length](const auto& g) { return g.first == length; });
+        if (same == groups.end()) groups.emplace_back(length, toString(k));
+        else same->second += ", " + toString(k);
     }
+    std::string text;
+    for (const auto& [length, kinds] : groups) text += (text.empty() ? "" : ", ") + length + " (" + kinds + ")";
     return text;
 }
 
