@@ -67,6 +67,21 @@ std::unique_ptr<MainWindow> makeWindow() {
 
 // The small bending run of these tests: 20 mm specimen, radius 2 mm, span
 // 14 mm, 1 mm deflection at the study's 5 mm/s, coarse resolution, seed 1.
+// `petiolab simulate ARGS --json`, its summary in `json`; false (with the
+// error in the test log) when it failed. Generous time: a sanitized build
+// runs the solver many times slower.
+bool runSimulateCli(QStringList args, nlohmann::json& json) {
+    QProcess cli;
+    cli.setProcessChannelMode(QProcess::SeparateChannels);
+    cli.start(QString(PETIOLAB_BINARY_DIR) + "/bin/petiolab", QStringList{"simulate"} + args + QStringList{"--json"});
+    if (!cli.waitForFinished(900000) || cli.exitCode() != 0) {
+        qWarning("petiolab simulate failed: %s", cli.readAllStandardError().constData());
+        return false;
+    }
+    json = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+    return true;
+}
+
 void smallBending(SimulationPage& p, int presetIndex = 0) {
     p.testCombo()->setCurrentIndex(p.testCombo()->findData("bending"));
     p.presetCombo()->setCurrentIndex(presetIndex);
@@ -332,16 +347,12 @@ private slots:
     void cliAndPageRunOneRequestAlike() {
         const fs::path cliOut = testRoot() / "sim-cli-vs-page" / "cli";
         fs::remove_all(cliOut.parent_path());
-        QProcess cli;
-        cli.setProcessChannelMode(QProcess::SeparateChannels);
-        cli.start(QString(PETIOLAB_BINARY_DIR) + "/bin/petiolab",
-                  {"simulate", "--test", "torsion", "--direction", "right", "--preset", "study-calibrated",
-                   "--radius-mm", "2", "--length-mm", "20", "--speed", "360", "--end", "10", "--quality", "coarse",
-                   "--seed", "1", "--threads", "1", "--out", QString::fromStdString(cliOut.string()), "--json"});
-        // Generous: a sanitized build runs the solver many times slower.
-        QVERIFY(cli.waitForFinished(900000));
-        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
-        const nlohmann::json cliJson = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+        nlohmann::json cliJson;
+        QVERIFY(runSimulateCli({"--test", "torsion", "--direction", "right", "--preset", "study-calibrated",
+                                "--radius-mm", "2", "--length-mm", "20", "--speed", "360", "--end", "10", "--quality",
+                                "coarse", "--seed", "1", "--threads", "1", "--out",
+                                QString::fromStdString(cliOut.string())},
+                               cliJson));
 
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
@@ -380,14 +391,10 @@ private slots:
         // Compression is a registered protocol like the others: the page offers
         // it, leaves the length to the test (L/D = 2, 8 mm on a 2 mm radius),
         // shows its axes and gets the CLI's numbers, Poisson's ratio included.
-        QProcess cli;
-        cli.setProcessChannelMode(QProcess::SeparateChannels);
-        cli.start(QString(PETIOLAB_BINARY_DIR) + "/bin/petiolab",
-                  {"simulate", "--test", "compression", "--preset", "study-calibrated", "--radius-mm", "2", "--end",
-                   "0.2", "--quality", "coarse", "--seed", "1", "--threads", "1", "--json"});
-        QVERIFY(cli.waitForFinished(900000));
-        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
-        const nlohmann::json cliJson = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+        nlohmann::json cliJson;
+        QVERIFY(runSimulateCli({"--test", "compression", "--preset", "study-calibrated", "--radius-mm", "2", "--end",
+                                "0.2", "--quality", "coarse", "--seed", "1", "--threads", "1"},
+                               cliJson));
 
         auto w = makeWindow();
         SimulationPage& page = *w->simulationPage();
