@@ -134,23 +134,8 @@ Eigen::MatrixXd rowsFor(const fitting::IdentifiabilityReport& r, const std::vect
     return out;
 }
 
-}  // namespace
-
-double studyErrorPercent(const std::string& id) {
-    // Zhang et al. (2025), validation errors (DESIGN.md section 1).
-    if (id == "tension.peak_force_N") return 4.46;
-    if (id == "torsion.peak_torque_Nmm") return 8.8;
-    if (id == "bending.peak_force_N") return 0.41;
-    if (id == "torsion.G_MPa") return 5.97;
-    return -1.0;
-}
-
-CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulator,
-                                         const fitting::SimulatorFactory& factory,
-                                         const CalibrationWorkflowOptions& options, Feedback& feedback) {
-    const auto t0 = std::chrono::steady_clock::now();
-    CalibrationWorkflowResult r;
-    // The curves and the section images (the model's geometry comes from them).
+// The curves and the section images (the model's geometry comes from them).
+StudyAnalysisResult analyseForCalibration(const Study& study, Feedback& feedback, CalibrationWorkflowResult& r) {
     StudyAnalysisOptions ao;
     ao.analyseImages = !study.images.empty();
     NullFeedback quiet;
@@ -159,7 +144,21 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     for (const auto& w : analysis.warnings)
         if (w.find("section analysis failed") != std::string::npos || w.find("no scale") != std::string::npos)
             r.warnings.push_back(w);
+    return analysis;
+}
 
+// What is calibrated on and what is held out, as --targets and --holdout say.
+struct TargetPlan {
+    TargetOptions to;  // the calibrated tests'
+    TargetOptions vo;  // the held-out tests'
+    std::vector<std::string> specs, heldSpecs;
+    std::string group;  // a held-out group "<field>=<value>", or empty
+    bool loko = false;  // leave one test kind out
+    std::vector<CalibrationTarget> targets;
+};
+
+TargetPlan planTargets(const Study& study, const StudyAnalysisResult& analysis,
+                       const CalibrationWorkflowOptions& options, CalibrationWorkflowResult& r) {
     // What is calibrated on and what is held out.
     TargetOptions to;
     to.radius_m = options.radius_m;
@@ -202,11 +201,176 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
                                                                           t.request.specimen.radiusKind.rfind("DEFAULT", 0) == 0});
     for (const auto& [kind, s] : r.sections)
         if (s.isDefault) r.warnings.push_back(kind + ": model section " + s.source);
+    return TargetPlan{std::move(to),    std::move(vo), std::move(specs), std::move(heldSpecs),
+                      std::move(group), loko,          std::move(targets)};
+}
 
-    // One sphere size for the whole study, from its mean section.
+// The mean model section radius over the calibrated test kinds.
+double meanSectionRadius(const CalibrationWorkflowResult& r) {
     double rSum = 0;
     for (const auto& [kind, s] : r.sections) rSum += s.radius_m;
-    const double rRef = rSum / static_cast<double>(r.sections.size());
+    return rSum / static_cast<double>(r.sections.size());
+}
+
+// The given particle size, or the preset's for the mean section `rRef`.
+void setParticleDiameter(Context& c, double rRef, const CalibrationWorkflowOptions& options,
+                         CalibrationWorkflowResult& r) {
+    const double given = c.base.values.count(c.names.particleDiameter) ? c.base.get(c.names.particleDiameter) : 0.0;
+    SpecimenGeometry ref;
+    ref.radius_m = rRef;
+    c.particleDiameter_m = given > 0 ? given : sim::particleDiameter(sim::resolutionPreset(options.preset), ref);
+    c.base.values[c.names.particleDiameter] = c.particleDiameter_m;
+    r.particleDiameter_m = c.particleDiameter_m;
+}
+
+// The effective-property map the data-driven start reads (first 5 % of the progress).
+void measurePropertyMap(Context& c, const std::vector<CalibrationTarget>& targets, double rRef,
+                        const CalibrationWorkflowOptions& options, Feedback& feedback, CalibrationWorkflowResult& r) {
+    SubFeedback fb(feedback, 0.0, 0.05);
+    fitting::EffectivePropertyMapParams mp;
+    mp.base = c.base;
+    mp.preset = options.preset;
+    mp.particleDiameter_m = c.particleDiameter_m;
+    mp.unitRadius_m = rRef;
+    // The surface strain at the end of the lab's linear bending range.
+    for (const auto& t : targets)
+        if (traitsOf(t.request.protocol.kind).spanned && t.linearEnd > 0 && t.request.protocol.span_m > 0)
+            mp.bendingStrain = 12.0 * t.request.specimen.radius_m * t.linearEnd / std::pow(t.request.protocol.span_m, 2);
+    r.map = fitting::measureEffectiveProperties(c.pool, c.names, mp, fb);
+    c.map = &r.map;
+}
+
+// Identifiability at the optimum; candidates: the kinds the targets lack.
+// Progress from `at` over 0.1 * `share`.
+void assessIdentifiability(const Context& c, const TargetPlan& plan, double at, double share, Feedback& feedback,
+                           CalibrationWorkflowResult& r) {
+    fitting::IdentifiabilityParams ip;
+    for (const auto* group : {&r.main.start.stiffnessFactors, &r.main.start.strengthFactors})
+        for (const auto& f : *group) ip.parameters.push_back(f.name);
+    if (std::find(ip.parameters.begin(), ip.parameters.end(), c.names.radiusScale) == ip.parameters.end())
+        ip.held.push_back(c.names.radiusScale);
+    ip.targets = r.main.targets;
+    const auto kinds = kindsOf(plan.targets);
+    for (TestKind k : calibratedKinds()) {
+        if (std::find(kinds.begin(), kinds.end(), toString(k)) != kinds.end()) continue;
+        ip.candidates.push_back(candidateTarget(c.study, c.analysis, k, slopeFeature(k), plan.to));
+        ip.candidates.push_back(candidateTarget(c.study, c.analysis, k, peakFeature(k), plan.to));
+    }
+    // Held-out kinds are candidates too, at their own geometry.
+    for (const auto& h : r.heldOut) {
+        CalibrationTarget cnd = h;
+        if (std::find(kinds.begin(), kinds.end(), h.test) == kinds.end()) ip.candidates.push_back(cnd);
+    }
+    ip.preset = c.options.preset;
+    ip.seed = c.options.seed;
+    SubFeedback fb(feedback, at, at + 0.1 * share);
+    r.identifiability = fitting::identifiability(c.pool, r.main.result.optimum, ip, fb);
+}
+
+// The shape of every calibrated test's curve against the lab's.
+void checkCurveShapes(const std::vector<CalibrationTarget>& targets, const CalibrationWorkflowOptions& options,
+                      CalibrationWorkflowResult& r) {
+    for (std::size_t i = 0; i < r.main.result.confirmationTests.size() && i < r.main.result.confirmationRuns.size(); ++i) {
+        const std::string& test = r.main.result.confirmationTests[i];
+        std::vector<Curve> measured;
+        for (const auto& t : targets)
+            if (t.test == test && measured.empty()) measured = t.measuredCurves;
+        r.shapeTests.push_back(test);
+        r.shapes.push_back(fitting::checkCurveShape(measured, r.main.result.confirmationRuns[i].curve, options.shapeGate));
+    }
+}
+
+// What a leave-one-kind-out fold's targets leave open, from the sensitivities
+// at the main optimum.
+std::vector<std::string> foldUndetermined(const fitting::IdentifiabilityReport& report,
+                                          const std::vector<CalibrationTarget>& rest,
+                                          const std::vector<CalibrationTarget>& held,
+                                          const ParameterSet& optimum) {
+    std::vector<std::string> restIds, heldIds;
+    for (const auto& t : rest) restIds.push_back(t.id());
+    for (const auto& t : held) heldIds.push_back(t.id());
+    fitting::IdentifiabilityParams ip;
+    for (const auto& q : report.parameters)
+        if (q.calibrated) ip.parameters.push_back(q.name);
+    Eigen::MatrixXd S(static_cast<int>(restIds.size() + heldIds.size()),
+                      static_cast<int>(ip.parameters.size()));
+    const Eigen::MatrixXd all = rowsFor(report, restIds);
+    const Eigen::MatrixXd cand = rowsFor(report, heldIds);
+    S.topRows(all.rows()) = all.leftCols(S.cols());
+    S.bottomRows(cand.rows()) = cand.leftCols(S.cols());
+    return fitting::analyseSensitivity(S, rest, held, optimum, ip).undetermined();
+}
+
+// Validation by leaving each test kind out in turn: calibrated on the others,
+// the left-out kind predicted. Fold f's progress from `at` + f * 0.7 * `share`.
+void validateLeavingKindsOut(const Context& c, const TargetPlan& plan, double at, double share, Feedback& feedback,
+                             CalibrationWorkflowResult& r) {
+    r.validationKind = "leave one test kind out: calibrated on the others, each predicted";
+    int f = 0;
+    for (const auto& kind : kindsOf(plan.targets)) {
+        feedback.throwIfCancelled();
+        SubFeedback fb(feedback, at + f * 0.7 * share, at + (f + 1) * 0.7 * share);
+        ++f;
+        std::vector<CalibrationTarget> rest;
+        for (const auto& t : plan.targets)
+            if (t.test != kind) rest.push_back(t);
+        const auto held = measuredTargets(c.study, c.analysis, specsOfKind(plan.specs, kind), plan.vo);
+        feedback.message("validation: calibrate without " + kind);
+        ValidationFold fold;
+        fold.heldOut = kind;
+        for (const auto& t : rest) fold.calibratedOn.push_back(t.id());
+        const CalibrationRun run = calibrateTargets(c, rest, fb);
+        fold.optimum = run.result.optimum;
+        fold.prediction = fitting::validate(c.pool, fold.optimum, held, c.options.preset, c.options.replicates,
+                                            c.options.seed, fb);
+        if (r.identifiability) {
+            // What this fold's targets leave open, from the sensitivities at the main optimum.
+            fold.undetermined = foldUndetermined(*r.identifiability, rest, held, fold.optimum);
+        }
+        r.heldOut.insert(r.heldOut.end(), held.begin(), held.end());
+        r.folds.push_back(std::move(fold));
+    }
+}
+
+// Validation on the held-out tests or group: the main optimum predicts them
+// (progress from `at` to the end).
+void validateHeldOut(const Context& c, const TargetPlan& plan, double at, Feedback& feedback,
+                     CalibrationWorkflowResult& r) {
+    const std::string& group = plan.group;
+    r.validationKind = group.empty() ? "held-out tests: not calibrated on, predicted"
+                                     : "held-out group " + group + ": calibrated on the other tests, predicted";
+    ValidationFold fold;
+    fold.heldOut = group.empty() ? std::string("held-out tests") : group;
+    for (const auto& t : plan.targets) fold.calibratedOn.push_back(t.id());
+    fold.optimum = r.main.result.optimum;
+    SubFeedback fb(feedback, at, 1.0);
+    fold.prediction = fitting::validate(c.pool, fold.optimum, r.heldOut, c.options.preset, c.options.replicates,
+                                        c.options.seed, fb);
+    r.folds.push_back(std::move(fold));
+}
+
+}  // namespace
+
+double studyErrorPercent(const std::string& id) {
+    // Zhang et al. (2025), validation errors (DESIGN.md section 1).
+    if (id == "tension.peak_force_N") return 4.46;
+    if (id == "torsion.peak_torque_Nmm") return 8.8;
+    if (id == "bending.peak_force_N") return 0.41;
+    if (id == "torsion.G_MPa") return 5.97;
+    return -1.0;
+}
+
+CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulator,
+                                         const fitting::SimulatorFactory& factory,
+                                         const CalibrationWorkflowOptions& options, Feedback& feedback) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CalibrationWorkflowResult r;
+    const StudyAnalysisResult analysis = analyseForCalibration(study, feedback, r);
+    const TargetPlan plan = planTargets(study, analysis, options, r);
+    const std::vector<CalibrationTarget>& targets = plan.targets;
+
+    // One sphere size for the whole study, from its mean section.
+    const double rRef = meanSectionRadius(r);
     fitting::RunPoolOptions po;
     po.jobs = options.jobs;
     po.cacheFolder = study.folder / "calibration" / "cache";
@@ -214,31 +378,11 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     fitting::RunPool& pool = analysed.pool();
     Context c{study,   analysis, options, pool, fitting::BondParameterNames::of(analysed.simulator()), options.base, 0.0,
               nullptr, analysed.simulator().parameterSpecs()};
-    {
-        const double given = c.base.values.count(c.names.particleDiameter) ? c.base.get(c.names.particleDiameter) : 0.0;
-        SpecimenGeometry ref;
-        ref.radius_m = rRef;
-        c.particleDiameter_m = given > 0 ? given : sim::particleDiameter(sim::resolutionPreset(options.preset), ref);
-        c.base.values[c.names.particleDiameter] = c.particleDiameter_m;
-        r.particleDiameter_m = c.particleDiameter_m;
-    }
+    setParticleDiameter(c, rRef, options, r);
 
-    const int folds = loko ? static_cast<int>(kindsOf(targets).size()) : 0;
-    const double share = 1.0 / (1.0 + 0.7 * (loko && folds >= 2 ? folds : 0) + 0.1);
-    {
-        SubFeedback fb(feedback, 0.0, 0.05);
-        fitting::EffectivePropertyMapParams mp;
-        mp.base = c.base;
-        mp.preset = options.preset;
-        mp.particleDiameter_m = c.particleDiameter_m;
-        mp.unitRadius_m = rRef;
-        // The surface strain at the end of the lab's linear bending range.
-        for (const auto& t : targets)
-            if (traitsOf(t.request.protocol.kind).spanned && t.linearEnd > 0 && t.request.protocol.span_m > 0)
-                mp.bendingStrain = 12.0 * t.request.specimen.radius_m * t.linearEnd / std::pow(t.request.protocol.span_m, 2);
-        r.map = fitting::measureEffectiveProperties(pool, c.names, mp, fb);
-        c.map = &r.map;
-    }
+    const int folds = plan.loko ? static_cast<int>(kindsOf(targets).size()) : 0;
+    const double share = 1.0 / (1.0 + 0.7 * (plan.loko && folds >= 2 ? folds : 0) + 0.1);
+    measurePropertyMap(c, targets, rRef, options, feedback, r);
     double at = 0.05;
     {
         SubFeedback fb(feedback, at, at + share * 0.95);
@@ -248,95 +392,20 @@ CalibrationWorkflowResult runCalibration(const Study& study, Simulator& simulato
     }
     feedback.throwIfCancelled();
 
-    // Identifiability at the optimum; candidates: the kinds the targets lack.
     if (options.identifiability) {
-        fitting::IdentifiabilityParams ip;
-        for (const auto* group : {&r.main.start.stiffnessFactors, &r.main.start.strengthFactors})
-            for (const auto& f : *group) ip.parameters.push_back(f.name);
-        if (std::find(ip.parameters.begin(), ip.parameters.end(), c.names.radiusScale) == ip.parameters.end())
-            ip.held.push_back(c.names.radiusScale);
-        ip.targets = r.main.targets;
-        const auto kinds = kindsOf(targets);
-        for (TestKind k : calibratedKinds()) {
-            if (std::find(kinds.begin(), kinds.end(), toString(k)) != kinds.end()) continue;
-            ip.candidates.push_back(candidateTarget(study, analysis, k, slopeFeature(k), to));
-            ip.candidates.push_back(candidateTarget(study, analysis, k, peakFeature(k), to));
-        }
-        // Held-out kinds are candidates too, at their own geometry.
-        for (const auto& h : r.heldOut) {
-            CalibrationTarget cnd = h;
-            if (std::find(kinds.begin(), kinds.end(), h.test) == kinds.end()) ip.candidates.push_back(cnd);
-        }
-        ip.preset = options.preset;
-        ip.seed = options.seed;
-        SubFeedback fb(feedback, at, at + 0.1 * share);
-        r.identifiability = fitting::identifiability(pool, r.main.result.optimum, ip, fb);
+        assessIdentifiability(c, plan, at, share, feedback, r);
         at += 0.1 * share;
     }
-
-    // The shape of every calibrated test's curve against the lab's.
-    for (std::size_t i = 0; i < r.main.result.confirmationTests.size() && i < r.main.result.confirmationRuns.size(); ++i) {
-        const std::string& test = r.main.result.confirmationTests[i];
-        std::vector<Curve> measured;
-        for (const auto& t : targets)
-            if (t.test == test && measured.empty()) measured = t.measuredCurves;
-        r.shapeTests.push_back(test);
-        r.shapes.push_back(fitting::checkCurveShape(measured, r.main.result.confirmationRuns[i].curve, options.shapeGate));
-    }
+    checkCurveShapes(targets, options, r);
 
     // Validation.
-    if (loko && folds >= 2) {
-        r.validationKind = "leave one test kind out: calibrated on the others, each predicted";
-        int f = 0;
-        for (const auto& kind : kindsOf(targets)) {
-            feedback.throwIfCancelled();
-            SubFeedback fb(feedback, at + f * 0.7 * share, at + (f + 1) * 0.7 * share);
-            ++f;
-            std::vector<CalibrationTarget> rest;
-            for (const auto& t : targets)
-                if (t.test != kind) rest.push_back(t);
-            const auto held = measuredTargets(study, analysis, specsOfKind(specs, kind), vo);
-            feedback.message("validation: calibrate without " + kind);
-            ValidationFold fold;
-            fold.heldOut = kind;
-            for (const auto& t : rest) fold.calibratedOn.push_back(t.id());
-            const CalibrationRun run = calibrateTargets(c, rest, fb);
-            fold.optimum = run.result.optimum;
-            fold.prediction = fitting::validate(pool, fold.optimum, held, options.preset, options.replicates,
-                                                options.seed, fb);
-            if (r.identifiability) {
-                // What this fold's targets leave open, from the sensitivities at the main optimum.
-                std::vector<std::string> restIds, heldIds;
-                for (const auto& t : rest) restIds.push_back(t.id());
-                for (const auto& t : held) heldIds.push_back(t.id());
-                fitting::IdentifiabilityParams ip;
-                for (const auto& q : r.identifiability->parameters)
-                    if (q.calibrated) ip.parameters.push_back(q.name);
-                Eigen::MatrixXd S(static_cast<int>(restIds.size() + heldIds.size()),
-                                  static_cast<int>(ip.parameters.size()));
-                const Eigen::MatrixXd all = rowsFor(*r.identifiability, restIds);
-                const Eigen::MatrixXd cand = rowsFor(*r.identifiability, heldIds);
-                S.topRows(all.rows()) = all.leftCols(S.cols());
-                S.bottomRows(cand.rows()) = cand.leftCols(S.cols());
-                fold.undetermined = fitting::analyseSensitivity(S, rest, held, fold.optimum, ip).undetermined();
-            }
-            r.heldOut.insert(r.heldOut.end(), held.begin(), held.end());
-            r.folds.push_back(std::move(fold));
-        }
+    if (plan.loko && folds >= 2) {
+        validateLeavingKindsOut(c, plan, at, share, feedback, r);
     } else if (!r.heldOut.empty()) {
-        r.validationKind = group.empty() ? "held-out tests: not calibrated on, predicted"
-                                         : "held-out group " + group + ": calibrated on the other tests, predicted";
-        ValidationFold fold;
-        fold.heldOut = group.empty() ? std::string("held-out tests") : group;
-        for (const auto& t : targets) fold.calibratedOn.push_back(t.id());
-        fold.optimum = r.main.result.optimum;
-        SubFeedback fb(feedback, at, 1.0);
-        fold.prediction = fitting::validate(pool, fold.optimum, r.heldOut, options.preset, options.replicates,
-                                            options.seed, fb);
-        r.folds.push_back(std::move(fold));
+        validateHeldOut(c, plan, at, feedback, r);
     } else {
-        r.validationKind = loko ? "none: the study has one test kind, so no kind can be left out"
-                                : "none (--holdout none)";
+        r.validationKind = plan.loko ? "none: the study has one test kind, so no kind can be left out"
+                                     : "none (--holdout none)";
     }
     r.runs = pool.stats();
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
