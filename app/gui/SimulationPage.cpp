@@ -277,9 +277,8 @@ void SimulationPage::applyPreset(int index) {
     for (int i = 0; i < 5; ++i) boxes[i]->setValue(p.get(kFactors[i].key, 0.0) / kFactors[i].factor);
 }
 
-void SimulationPage::testKindChanged(int index) {
+void SimulationPage::testKindChanged(int) {
     // The study's speeds (DESIGN.md section 1) in the lab's units.
-    (void)index;
     const TestKindTraits& k = traitsOf(kind());
     const LabQuantity& speed = k.studySpeed;
     const LabQuantity& end = k.studyEnd;

@@ -222,7 +222,6 @@ bool SequentialCalibration::pathSteps(int s0, const std::vector<double>& step,
 
 bool SequentialCalibration::steepestBatch(int round, int s0, const std::vector<double>& step, int roundStart,
                                           Feedback& fb) {
-    auto errorOfPoint = [&](std::size_t s) { return pathError_[s]; };
     std::vector<std::map<std::string, double>> pts;
     std::vector<std::vector<double>> cs;
     bool stop = !pathSteps(s0, step, pts, cs);
@@ -243,11 +242,9 @@ bool SequentialCalibration::steepestBatch(int round, int s0, const std::vector<d
     const auto means = pointMeans(out_.steepest, static_cast<int>(pathPts_.size()), params_.targets);
     pathError_.clear();
     for (const auto& m : means) pathError_.push_back(combinedErrorPercent(params_.targets, m));
-    const int before = best_;
     for (std::size_t s = 0; s < pathError_.size(); ++s)
-        if (std::isfinite(pathError_[s]) && (best_ < 0 || pathError_[s] < errorOfPoint(static_cast<std::size_t>(best_))))
+        if (std::isfinite(pathError_[s]) && (best_ < 0 || pathError_[s] < pathError_[static_cast<std::size_t>(best_)]))
             best_ = static_cast<int>(s);
-    (void)before;
     // Stop once a step of this round is worse than the best so far (the
     // error has turned), or gave no value (the path left what the model can run).
     for (std::size_t s = static_cast<std::size_t>(roundStart); s < pathError_.size(); ++s)
